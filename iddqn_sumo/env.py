@@ -1,0 +1,424 @@
+"""The driving environment (gymnasium): an ego car steering through a SUMO network.
+
+``step`` follows one template: **act** (action -> steering command) -> **simulate** (bicycle model, place the ego
+in SUMO, one SUMO step, animals) -> **crash test** -> **observe** (raster + sensors) -> **reward** (named parts) ->
+**terminated / truncated** -> **info**.
+
+Spaces
+    action: ``Discrete(33)`` - steering -32 ... +32 deg in 2 deg steps (action 16 = straight; positive angles turn
+    left, counter-clockwise), i.e. the simulator range [-0.8, 0.8].
+
+    observation: ``Dict(image=Box(uint8, (4*3, H, W)), sensors=Box(float32, (6,)))``; the image stacks 4 frames,
+    oldest first, each with the 3 channels of :mod:`.observation`. The sensors on a flat SUMO map are:
+
+    0. ``yaw``  - heading relative to the route direction at the nearest waypoint (rad, in [-pi, pi)); an absolute
+       map yaw would be meaningless on another network;
+    1. ``pitch`` - road pitch (rad); always 0, SUMO networks here are flat;
+    2. ``vx`` - velocity along the car's body axis (m/s);
+    3. ``vy`` - lateral velocity of the centre of gravity, to the left (m/s), from the bicycle model's slip angle;
+    4. ``speed`` - |v| (m/s);
+    5. ``steering`` - current road-wheel angle in simulator units [-0.8, 0.8].
+
+Episodes end as *terminated* on a crash (failure: off-road, a vehicle, a parked car or an animal) or once the
+return exceeds ``reward.success_return`` (success), and as *truncated* at ``max_episode_steps`` or at the end of the
+route. ``info`` holds ``crashed``, ``crash_kind``, ``success``, ``reward_parts``, ``distance_to_route``,
+``route_progress_m``, ``intervened`` and ``human_action`` (always False / -1 here: interventions are the training
+loop's business), and, for scripted humans, the route ahead and nearby obstacles in the ego frame.
+
+Determinism: the same seed and the same actions give identical observations, rewards and infos (SUMO is seeded
+from the episode seed, and every random choice of the env comes from a generator seeded the same way).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from . import dynamics
+from .animals import Animals
+from .config import EnvConfig
+from .errors import ConfigError
+from .geometry import box_corners, boxes_overlap, world_to_local, wrap_angle
+from .observation import LIGHTS, Rasterizer
+from .reward import step_reward
+from .scenario import WAYPOINT_SPACING_M, Route, Scenario, load_scenario
+from .sim import SumoSim
+
+ROUTE_AHEAD_POINTS = 20
+"""Number of route points in ``info['route_ahead']``, every ``ROUTE_AHEAD_SPACING_M`` metres."""
+ROUTE_AHEAD_SPACING_M = 2.0
+MAX_OBSTACLES = 16
+"""Rows of ``info['obstacles']`` (nearest first, zero-padded)."""
+OBSTACLE_RANGE_M = 120.0
+KIND_VEHICLE, KIND_PARKED, KIND_ANIMAL = 1, 2, 3
+KIND_NAMES = {KIND_VEHICLE: "vehicle", KIND_PARKED: "parked_car", KIND_ANIMAL: "animal"}
+START_OFFSET_M = 5.0
+
+
+class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
+    """Steer an ego car along a route through a SUMO network.
+
+    Args:
+        scenario: ``"residential"``, ``"coastal"`` or the path of any SUMO ``.net.xml``.
+        preset: ``"paper"``, ``"fast"`` or ``"tiny"``; ignored when ``config`` is given.
+        config: a full :class:`~iddqn_sumo.config.EnvConfig`.
+        render_mode: ``"rgb_array"`` or None.
+        net_file: same as giving a path as ``scenario`` (for the custom gymnasium id).
+        n_vehicles: shortcut to override ``config.traffic.n_vehicles``.
+        gui: shortcut to run with sumo-gui (needs a display).
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+
+    def __init__(
+        self,
+        scenario: str | Path = "residential",
+        preset: str = "fast",
+        config: EnvConfig | None = None,
+        render_mode: str | None = None,
+        net_file: str | Path | None = None,
+        n_vehicles: int | None = None,
+        gui: bool | None = None,
+    ) -> None:
+        super().__init__()
+        cfg = config if config is not None else EnvConfig.preset(preset)
+        if n_vehicles is not None:
+            cfg = replace(cfg, traffic=replace(cfg.traffic, n_vehicles=int(n_vehicles)))
+        if gui is not None:
+            cfg = replace(cfg, sim=replace(cfg.sim, gui=bool(gui)))
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ConfigError(f"render_mode {render_mode!r} is not supported; use 'rgb_array' or None")
+        self.cfg = cfg
+        self.render_mode = render_mode
+        self.scenario: Scenario = load_scenario(Path(net_file) if net_file is not None else scenario)
+        self.rasterizer = Rasterizer(self.scenario, cfg.obs, cfg.light)
+        self.sim = SumoSim(self.scenario.spec.net_file, cfg.sim, cfg.ego)
+        self.animals = Animals(cfg.animals, self.scenario.spec.animal_rate_per_min)
+
+        self.action_space = spaces.Discrete(cfg.ego.n_actions)
+        vmax = cfg.ego.speed_max_kmh / 3.6 + 1.0
+        smax = cfg.ego.sim_steer_max
+        self.observation_space = spaces.Dict(
+            {
+                "image": spaces.Box(0, 255, cfg.obs.shape, np.uint8),
+                "sensors": spaces.Box(
+                    low=np.array([-math.pi, -math.pi / 2, -vmax, -vmax, 0.0, -smax], np.float32),
+                    high=np.array([math.pi, math.pi / 2, vmax, vmax, vmax, smax], np.float32),
+                    dtype=np.float32,
+                ),
+            }
+        )
+        self._frames: deque[np.ndarray] = deque(maxlen=cfg.obs.frames)
+        self._rng = np.random.default_rng(0)
+        self._steer_buffer: deque[float] = deque(maxlen=cfg.reward.smooth_window)
+        self.route: Route | None = None
+        self.ego: dynamics.EgoState | None = None
+        self._parked = np.zeros((0, 5))
+        self._bg = np.zeros((0, 6))
+        self._route_index = 0
+        self._return = 0.0
+        self._steps = 0
+        self._episode_seed = 0
+        self._light_index = 0
+        self._done = True
+
+    # ----------------------------------------------------------------------------------------------------------
+    # gymnasium API
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+        super().reset(seed=seed)
+        self._episode_seed = int(self.np_random.integers(0, 2**31 - 1))
+        rng = np.random.default_rng(self._episode_seed)
+        self._rng = rng
+        cfg = self.cfg
+        self.sim.reset(self._episode_seed)
+        self.route = self.scenario.sample_route(rng, cfg.route_length_m)
+        self._route_index = int(START_OFFSET_M / WAYPOINT_SPACING_M)
+        i = min(self._route_index, len(self.route.waypoints) - 1)
+        x, y = self.route.waypoints[i]
+        speed = (cfg.ego.speed_min_kmh + cfg.ego.speed_max_kmh) / 2 / 3.6
+        self.ego = dynamics.EgoState(x=float(x), y=float(y), yaw=self.route.heading(i), speed=speed)
+        first_lane = self.route.lanes[0]
+        self.sim.add_ego(self.route.edges, int(first_lane.rsplit("_", 1)[1]), START_OFFSET_M)
+        self._place_ego()
+        self._parked = (
+            self.scenario.sample_parked_cars(rng, cfg.traffic.parked_car_density_per_100m)
+            if cfg.traffic.parked_cars
+            else np.zeros((0, 5))
+        )
+        self._spawn_background(rng, initial=True)
+        self.sim.step()
+        self._bg = self.sim.background_states()
+        self.animals.reset()
+        probs = np.asarray(self.scenario.spec.light_probabilities, dtype=np.float64)
+        self._light_index = int(rng.choice(3, p=probs / probs.sum())) if cfg.light.enabled else 0
+        self.rasterizer.set_light(self._light_index, rng)
+        self._steer_buffer.clear()
+        self._return = 0.0
+        self._steps = 0
+        self._done = False
+        frame = self._render_frame()
+        self._frames.clear()
+        for _ in range(cfg.obs.frames):
+            self._frames.append(frame)
+        dist = self._update_route_index()
+        info = self._info(
+            crashed=False,
+            crash_kind="",
+            success=False,
+            parts={"r_pos": 0.0, "r_sm": 0.0, "r_cr": 0.0},
+            dist=dist,
+        )
+        return self._obs(), info
+
+    def step(self, action: Any) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
+        if self._done or self.ego is None or self.route is None:
+            raise RuntimeError("step() called before reset() or after the episode ended; call reset() first")
+        cfg = self.cfg
+        a = int(action)
+        if not self.action_space.contains(a):
+            raise ValueError(f"action {action!r} is outside Discrete({cfg.ego.n_actions})")
+        # act
+        steer_deg = dynamics.action_to_steer_deg(a, cfg.ego)
+        self._steer_buffer.append(dynamics.action_to_sim_steer(a, cfg.ego))
+        # simulate
+        dt = cfg.sim.step_length_s
+        self.ego = dynamics.step(self.ego, math.radians(steer_deg), dt, cfg.ego)
+        self._place_ego()
+        self.sim.step()
+        self._bg = self.sim.background_states()
+        self._spawn_background(self._rng, initial=False)
+        self.animals.step(dt, self._rng, self.route, self._route_index, WAYPOINT_SPACING_M)
+        self._steps += 1
+        # crash test
+        dist = self._update_route_index()
+        crash_kind = self._crash_kind()
+        crashed = bool(crash_kind)
+        # observe
+        self._frames.append(self._render_frame())
+        # reward
+        reward, parts = step_reward(dist, list(self._steer_buffer), crashed, cfg.reward)
+        self._return += reward
+        # terminated / truncated
+        success = (not crashed) and self._return > cfg.reward.success_return
+        terminated = crashed or success
+        reason = ""
+        if not terminated:
+            if self._steps >= cfg.max_episode_steps:
+                reason = "time_limit"
+            elif self._route_index >= len(self.route.waypoints) - int(10 / WAYPOINT_SPACING_M):
+                reason = "route_end"
+        truncated = bool(reason)
+        self._done = terminated or truncated
+        info = self._info(crashed=crashed, crash_kind=crash_kind, success=success, parts=parts, dist=dist)
+        info["truncation_reason"] = reason
+        return self._obs(), float(reward), terminated, truncated, info
+
+    def render(self) -> np.ndarray | None:  # type: ignore[override]
+        if self.render_mode != "rgb_array" or self.ego is None or self.route is None:
+            return None
+        e = self.ego
+        c = self.cfg.ego
+        text = (
+            f"{self.scenario.spec.name}  {LIGHTS[self._light_index]}  step {self._steps}\n"
+            f"speed {e.speed * 3.6:4.1f} km/h  steer {math.degrees(e.steer):+5.1f} deg  return {self._return:7.1f}"
+        )
+        radius = self.cfg.obs.render_px * self.cfg.obs.render_m_per_px
+
+        def near(boxes: np.ndarray) -> np.ndarray:
+            return boxes[np.hypot(boxes[:, 0] - e.x, boxes[:, 1] - e.y) < radius] if len(boxes) else boxes
+
+        return self.rasterizer.colour_view(
+            e.x,
+            e.y,
+            e.yaw,
+            self._route_window(-radius, radius),
+            near(self._bg[:, [0, 1, 2, 4, 5]] if len(self._bg) else np.zeros((0, 5))),
+            near(self._parked),
+            near(self.animals.boxes()),
+            np.array([e.x, e.y, e.yaw, c.length_m, c.width_m]),
+            text,
+        )
+
+    def close(self) -> None:
+        self.sim.close()
+        super().close()
+
+    # ----------------------------------------------------------------------------------------------------------
+    # pieces of the template
+
+    def _place_ego(self) -> None:
+        assert self.ego is not None
+        xf, yf = dynamics.front_bumper(self.ego, self.cfg.ego)
+        self.sim.move_ego(xf, yf, (90.0 - math.degrees(self.ego.yaw)) % 360.0, self.ego.speed)
+
+    def _spawn_background(self, rng: np.random.Generator, initial: bool) -> None:
+        cfg = self.cfg.traffic
+        missing = cfg.n_vehicles - self.sim.background_count()
+        if missing <= 0:
+            return
+        budget = missing if initial else min(missing, 1)
+        assert self.ego is not None
+        for _ in range(budget):
+            for _try in range(6):
+                edges, lane_id, lane_len = self.scenario.sample_traffic_route(rng, cfg.route_length_m)
+                pos = float(rng.uniform(0, max(lane_len - 5.0, 0.1)))
+                px, py = self.scenario.lane_point(lane_id, pos)
+                if math.hypot(px - self.ego.x, py - self.ego.y) < cfg.min_spawn_distance_m:
+                    continue
+                self.sim.add_background(edges, pos, float(np.clip(rng.normal(1.0, 0.1), 0.8, 1.2)))
+                break
+
+    def _update_route_index(self) -> float:
+        """Move the route index to the nearest waypoint near the previous one; returns the distance to it (m)."""
+        assert self.ego is not None and self.route is not None
+        wps = self.route.waypoints
+        lo = max(0, self._route_index - int(10 / WAYPOINT_SPACING_M))
+        hi = min(len(wps), self._route_index + int(40 / WAYPOINT_SPACING_M))
+        d2 = (wps[lo:hi, 0] - self.ego.x) ** 2 + (wps[lo:hi, 1] - self.ego.y) ** 2
+        k = int(np.argmin(d2))
+        self._route_index = lo + k
+        return float(math.sqrt(d2[k]))
+
+    def _ego_box(self) -> np.ndarray:
+        assert self.ego is not None
+        c = self.cfg.ego
+        return np.array([self.ego.x, self.ego.y, self.ego.yaw, c.length_m, c.width_m])
+
+    def _crash_kind(self) -> str:
+        """'' if no crash, else 'offroad', 'vehicle', 'parked_car' or 'animal'."""
+        assert self.ego is not None
+        ego = self._ego_box()
+        if len(self._bg) and boxes_overlap(ego, self._bg[:, [0, 1, 2, 4, 5]]).any():
+            return "vehicle"
+        if len(self._parked) and boxes_overlap(ego, self._parked).any():
+            return "parked_car"
+        animals = self.animals.boxes()
+        if len(animals) and boxes_overlap(ego, animals).any():
+            return "animal"
+        corners = box_corners(*ego)
+        cc = self.cfg.crash
+        if not self.scenario.is_drivable(corners, cc.mask_m_per_px, cc.offroad_tolerance_m).all():
+            return "offroad"
+        return ""
+
+    def _route_window(self, behind_m: float, ahead_m: float) -> np.ndarray:
+        assert self.route is not None
+        i = self._route_index
+        lo = max(0, i + int(behind_m / WAYPOINT_SPACING_M))
+        hi = min(len(self.route.waypoints), i + int(ahead_m / WAYPOINT_SPACING_M))
+        return self.route.waypoints[lo:hi:4]
+
+    def _obstacle_boxes(self) -> np.ndarray:
+        parts = [self._parked, self.animals.boxes()]
+        if len(self._bg):
+            parts.append(self._bg[:, [0, 1, 2, 4, 5]])
+        return np.concatenate(parts) if any(len(p) for p in parts) else np.zeros((0, 5))
+
+    def _render_frame(self) -> np.ndarray:
+        assert self.ego is not None
+        e = self.ego
+        boxes = self._obstacle_boxes()
+        if len(boxes):
+            near = np.hypot(boxes[:, 0] - e.x, boxes[:, 1] - e.y) < self.rasterizer.view_radius_m
+            boxes = boxes[near]
+        r = self.rasterizer.view_radius_m
+        return self.rasterizer.frame(e.x, e.y, e.yaw, self._route_window(-r, r), boxes, self._rng)
+
+    def _sensors(self) -> np.ndarray:
+        assert self.ego is not None and self.route is not None
+        e = self.ego
+        c = self.cfg.ego
+        heading_err = wrap_angle(e.yaw - self.route.heading(self._route_index))
+        steer = math.degrees(e.steer) / c.max_steer_deg * c.sim_steer_max
+        return np.array(
+            [heading_err, 0.0, e.speed * math.cos(e.slip), e.speed * math.sin(e.slip), e.speed, steer],
+            dtype=np.float32,
+        )
+
+    def _obs(self) -> dict[str, np.ndarray]:
+        return {"image": np.concatenate(list(self._frames), axis=0), "sensors": self._sensors()}
+
+    def _obstacle_table(self) -> np.ndarray:
+        """(MAX_OBSTACLES, 8): x, y (ego frame, m), yaw (relative, rad), vx, vy (ego frame, m/s), length, width,
+        kind (1 vehicle, 2 parked car, 3 animal; 0 = empty row), nearest first."""
+        assert self.ego is not None
+        e = self.ego
+        rows = []
+        if len(self._bg):
+            b = self._bg
+            rows.append(
+                np.column_stack(
+                    [b[:, :3], b[:, 3] * np.cos(b[:, 2]), b[:, 3] * np.sin(b[:, 2]), b[:, 4:6],
+                     np.full(len(b), KIND_VEHICLE)]
+                )
+            )  # fmt: skip
+        if len(self._parked):
+            p = self._parked
+            z = np.zeros(len(p))
+            rows.append(np.column_stack([p[:, :3], z, z, p[:, 3:5], np.full(len(p), KIND_PARKED)]))
+        ab = self.animals.boxes()
+        if len(ab):
+            v = self.animals.velocities()
+            rows.append(np.column_stack([ab[:, :3], v, ab[:, 3:5], np.full(len(ab), KIND_ANIMAL)]))
+        out = np.zeros((MAX_OBSTACLES, 8), np.float32)
+        if not rows:
+            return out
+        t = np.concatenate(rows)
+        d = np.hypot(t[:, 0] - e.x, t[:, 1] - e.y)
+        keep = np.argsort(d)[:MAX_OBSTACLES]
+        keep = keep[d[keep] < OBSTACLE_RANGE_M]
+        t = t[keep]
+        loc = world_to_local(t[:, :2], e.x, e.y, e.yaw)
+        c, s = math.cos(e.yaw), math.sin(e.yaw)
+        vloc = np.stack([t[:, 3] * c + t[:, 4] * s, -t[:, 3] * s + t[:, 4] * c], axis=1)
+        n = len(t)
+        out[:n, 0:2] = loc
+        out[:n, 2] = wrap_angle(t[:, 2] - e.yaw)
+        out[:n, 3:5] = vloc
+        out[:n, 5:7] = t[:, 5:7]
+        out[:n, 7] = t[:, 7]
+        return out
+
+    def _info(
+        self, crashed: bool, crash_kind: str, success: bool, parts: dict[str, float], dist: float
+    ) -> dict[str, Any]:
+        assert self.ego is not None and self.route is not None
+        e = self.ego
+        step = int(ROUTE_AHEAD_SPACING_M / WAYPOINT_SPACING_M)
+        idx = np.minimum(self._route_index + step * np.arange(1, ROUTE_AHEAD_POINTS + 1), len(self.route.waypoints) - 1)
+        ahead = world_to_local(self.route.waypoints[idx], e.x, e.y, e.yaw).astype(np.float32)
+        t = self.route.tangents[self._route_index]
+        w = self.route.waypoints[self._route_index]
+        lateral = float((e.x - w[0]) * -t[1] + (e.y - w[1]) * t[0])
+        return {
+            "crashed": crashed,
+            "crash_kind": crash_kind,
+            "success": success,
+            "reward_parts": dict(parts),
+            "distance_to_route": dist,
+            "route_progress_m": (self._route_index - int(START_OFFSET_M / WAYPOINT_SPACING_M)) * WAYPOINT_SPACING_M,
+            "episode_return": self._return,
+            "intervened": False,
+            "human_action": -1,
+            "truncation_reason": "",
+            "step": self._steps,
+            "light": LIGHTS[self._light_index],
+            "speed_kmh": e.speed * 3.6,
+            "steer_deg": math.degrees(e.steer),
+            "lateral_error_m": lateral,
+            "heading_error_rad": float(wrap_angle(e.yaw - self.route.heading(self._route_index))),
+            "ego_pose": np.array([e.x, e.y, e.yaw], np.float64),
+            "route_ahead": ahead,
+            "obstacles": self._obstacle_table(),
+            "episode_seed": self._episode_seed,
+        }

@@ -1,0 +1,202 @@
+"""The heading-up bird's-eye raster, and the larger colour view used for videos.
+
+One frame has three semantic channels (uint8):
+
+0. drivable area (255) - lanes for cars, parking lanes and junctions;
+1. lane markings (128) with the ego's route drawn over them (255);
+2. obstacles (255) - background vehicles, parked cars and animals.
+
+The ego sits at column ``width_px / 2`` and row ``ego_row`` with its heading pointing up the image; one pixel is
+``m_per_px`` metres. Static layers are rasterised once per scenario and resolution and cut out each step with one
+``cv2.warpAffine`` (nearest neighbour); the route and the obstacles are drawn per step. The light of an episode
+scales the intensity and adds Gaussian sensor noise (from a bank drawn at reset, so a step costs no fresh normals).
+"""
+
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+
+from .config import LightConfig, ObsConfig
+from .geometry import FloatArray, box_corners, world_to_local
+from .scenario import MapFrame, Scenario
+
+LIGHTS = ("day", "dusk", "night")
+NOISE_BANK = 8
+NOISE_SEED = 20250101
+"""The noise bank is drawn once per env from this fixed seed; each step picks a bank entry with the episode's
+generator, so the noise is reproducible and costs no fresh normals."""
+
+
+def view_matrix(fr: MapFrame, x: float, y: float, yaw: float, res: float, col0: float, row0: float) -> np.ndarray:
+    """2x3 affine mapping view pixels (col, row) to map pixels, for cv2.warpAffine with WARP_INVERSE_MAP.
+
+    The view has the pose (x, y, yaw) at (col0, row0), heading up, ``res`` m/px.
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    # view (col,row) -> local forward fx = (row0-row)*res, left ly = (col0-col)*res
+    # world = (x + fx c - ly s, y + fx s + ly c); map u = (X - x0)/R, v = (y1 - Y)/R
+    r = res / fr.res
+    # d world / d col = (s*res, -c*res); d world / d row = (-c*res, -s*res)
+    du_dcol, dv_dcol = s * r, c * r
+    du_drow, dv_drow = -c * r, s * r
+    # world of view pixel (0, 0)
+    fx0, ly0 = row0 * res, col0 * res
+    wx0 = x + fx0 * c - ly0 * s
+    wy0 = y + fx0 * s + ly0 * c
+    u0 = (wx0 - fr.x0) / fr.res
+    v0 = (fr.y1 - wy0) / fr.res
+    return np.array([[du_dcol, du_drow, u0], [dv_dcol, dv_drow, v0]], dtype=np.float64)
+
+
+def to_view_px(points: FloatArray, x: float, y: float, yaw: float, res: float, col0: float, row0: float) -> FloatArray:
+    """World points (N, 2) to view pixel coordinates (col, row)."""
+    loc = world_to_local(points, x, y, yaw)
+    return np.stack([col0 - loc[:, 1] / res, row0 - loc[:, 0] / res], axis=1)
+
+
+class Rasterizer:
+    """Renders observation frames and the colour view for one scenario."""
+
+    def __init__(self, scenario: Scenario, cfg: ObsConfig, light: LightConfig) -> None:
+        self.scenario = scenario
+        self.cfg = cfg
+        self.light_cfg = light
+        self.fr, drivable, markings = scenario.layers(cfg.m_per_px)
+        self.static = np.ascontiguousarray(np.dstack([drivable, markings // 2]))
+        self.col0 = cfg.width_px / 2.0
+        self.row0 = float(cfg.ego_row)
+        h, w = cfg.height_px, cfg.width_px
+        self._frame = np.zeros((3, h, w), np.uint8)
+        # how far from the ego anything can still be visible (m)
+        self.view_radius_m = math.hypot(max(cfg.ego_row, h - cfg.ego_row), w / 2) * cfg.m_per_px + 6.0
+        self.light = "day"
+        self._noise: np.ndarray | None = None
+        self._banks: dict[int, np.ndarray] = {}
+        self._scale = 1.0
+
+    def set_light(self, light_index: int, rng: np.random.Generator) -> None:
+        """Choose the episode's light (``rng`` is unused: the noise bank is fixed, see NOISE_SEED)."""
+        self.light = LIGHTS[light_index]
+        self._scale = float(self.light_cfg.intensity[light_index])
+        sigma = float(self.light_cfg.noise_std[light_index])
+        if sigma > 0:
+            if light_index not in self._banks:
+                shape = (NOISE_BANK, 3, self.cfg.height_px, self.cfg.width_px)
+                bank_rng = np.random.default_rng(NOISE_SEED + light_index)
+                self._banks[light_index] = (bank_rng.standard_normal(shape, dtype=np.float32) * sigma).astype(np.int16)
+            self._noise = self._banks[light_index]
+        else:
+            self._noise = None
+
+    def frame(
+        self,
+        x: float,
+        y: float,
+        yaw: float,
+        route_pts: FloatArray,
+        boxes: FloatArray,
+        rng: np.random.Generator | None = None,
+    ) -> np.ndarray:
+        """One (3, H, W) uint8 frame at pose (x, y, yaw) of the ego's centre.
+
+        ``route_pts`` are the route waypoints near the ego (world, (N, 2)); ``boxes`` are obstacle boxes (M, 5)
+        (x, y, yaw, length, width), world frame. Returns a new array.
+        """
+        cfg = self.cfg
+        res = cfg.m_per_px
+        m = view_matrix(self.fr, x, y, yaw, res, self.col0, self.row0)
+        static = cv2.warpAffine(
+            self.static,
+            m,
+            (cfg.width_px, cfg.height_px),
+            flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+            borderMode=cv2.BORDER_CONSTANT,
+            borderValue=0,
+        )
+        out = np.empty((3, cfg.height_px, cfg.width_px), np.uint8)
+        out[0] = static[:, :, 0]
+        out[1] = static[:, :, 1]
+        out[2] = 0
+        shift = 4
+        sc = 1 << shift
+        if len(route_pts) >= 2:
+            px = to_view_px(route_pts, x, y, yaw, res, self.col0, self.row0)
+            cv2.polylines(out[1], [np.round(px * sc).astype(np.int32)], False, 255, 1, cv2.LINE_8, shift)
+        for b in boxes:
+            corners = box_corners(b[0], b[1], b[2], b[3], b[4])
+            px = to_view_px(corners, x, y, yaw, res, self.col0, self.row0)
+            cv2.fillConvexPoly(out[2], np.round(px * sc).astype(np.int32), 255, cv2.LINE_8, shift)
+        if self._scale != 1.0 or self._noise is not None:
+            f = out.astype(np.int16)
+            if self._scale != 1.0:
+                f = (f * self._scale).astype(np.int16)
+            if self._noise is not None:
+                g = rng if rng is not None else np.random.default_rng()
+                f += self._noise[int(g.integers(NOISE_BANK))]
+            np.clip(f, 0, 255, out=f)
+            out = f.astype(np.uint8)
+        return out
+
+    # ----------------------------------------------------------------------------------------------------------
+
+    def colour_view(
+        self,
+        x: float,
+        y: float,
+        yaw: float,
+        route_pts: FloatArray,
+        vehicles: FloatArray,
+        parked: FloatArray,
+        animals: FloatArray,
+        ego_box: FloatArray,
+        text: str = "",
+    ) -> np.ndarray:
+        """A larger heading-up colour view (H, W, 3) uint8 RGB, for videos and the human's window."""
+        cfg = self.cfg
+        res = cfg.render_m_per_px
+        size = cfg.render_px
+        col0, row0 = size / 2.0, size * 0.65
+        fr, drivable, markings = self.scenario.layers(res)
+        m = view_matrix(fr, x, y, yaw, res, col0, row0)
+        flags = cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP
+        d = cv2.warpAffine(drivable, m, (size, size), flags=flags)
+        mk = cv2.warpAffine(markings, m, (size, size), flags=flags)
+        img = np.empty((size, size, 3), np.uint8)
+        img[:] = (92, 128, 70)
+        img[d > 0] = (70, 70, 74)
+        img[mk > 0] = (235, 235, 235)
+        shift = 4
+        sc = 1 << shift
+
+        def px(points: FloatArray) -> np.ndarray:
+            return np.round(to_view_px(points, x, y, yaw, res, col0, row0) * sc).astype(np.int32)
+
+        if len(route_pts) >= 2:
+            cv2.polylines(img, [px(route_pts)], False, (90, 220, 90), 2, cv2.LINE_AA, shift)
+        for boxes, colour in (
+            (parked, (150, 90, 200)),
+            (vehicles, (60, 120, 230)),
+            (animals, (250, 160, 40)),
+        ):
+            for b in boxes:
+                cv2.fillConvexPoly(img, px(box_corners(*b[:5])), colour, cv2.LINE_AA, shift)
+        cv2.fillConvexPoly(img, px(box_corners(*ego_box[:5])), (220, 30, 30), cv2.LINE_AA, shift)
+        scale = self._scale
+        if scale != 1.0:
+            img = (img.astype(np.float32) * scale).astype(np.uint8)
+        if text:
+            for i, line in enumerate(text.split("\n")):
+                cv2.putText(
+                    img,
+                    line,
+                    (6, 16 + 16 * i),
+                    cv2.FONT_HERSHEY_SIMPLEX,
+                    0.45,
+                    (255, 255, 255),
+                    1,
+                    cv2.LINE_AA,
+                )
+        return img

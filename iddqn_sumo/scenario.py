@@ -1,0 +1,395 @@
+"""Scenarios: a SUMO network turned into what the env needs - drivable area, map rasters and ego routes.
+
+A scenario is named (``residential``, ``coastal``; see :mod:`sumo_scenarios`) or given as a path to any SUMO
+``.net.xml`` (for example an OpenStreetMap import with internal lanes, sidewalks, bike lanes and multi-lane roads).
+
+*Drivable area* = every lane that allows passenger cars (or vClass ``custom1``, which marks the parking lanes of our
+own networks), internal junction lanes included, plus junction polygons minus walking areas. Sidewalks, bike lanes,
+crossings' own lanes and rail are not drivable.
+
+*Ego routes* are random walks over lane-to-lane connections that allow passenger cars, starting on a random
+non-internal passenger lane and going on until the requested length; the walk passes through the internal
+(junction) lanes, so the route's waypoints are continuous. A network on which no route of at least
+:data:`MIN_ROUTE_M` can be found raises :class:`~iddqn_sumo.errors.ScenarioError`.
+
+This module reads networks with sumolib only; it never talks to a running simulation (that is :mod:`.sim`).
+"""
+
+from __future__ import annotations
+
+import math
+import xml.sax
+from dataclasses import dataclass, field
+from functools import lru_cache
+from pathlib import Path
+
+import cv2
+import numpy as np
+import sumolib
+
+import sumo_scenarios
+from sumo_scenarios import ScenarioSpec
+
+from .errors import ScenarioError
+from .geometry import FloatArray, offset_polyline, polyline_length, resample_polyline
+
+MIN_ROUTE_M = 100.0
+"""Shortest ego route a network must offer (m)."""
+WAYPOINT_SPACING_M = 0.25
+"""Spacing of the route's pre-recorded waypoints (m)."""
+DRIVABLE_CLASSES = ("passenger", "custom1")
+"""vClasses whose lanes count as drivable area; custom1 marks parking lanes."""
+PARKED_CAR_LENGTH_M = 4.3
+PARKED_CAR_WIDTH_M = 1.8
+
+
+def resolve(scenario: str | Path) -> ScenarioSpec:
+    """The spec of a scenario name or of a path to a ``.net.xml``."""
+    if isinstance(scenario, str) and scenario in sumo_scenarios.SCENARIOS:
+        return sumo_scenarios.SCENARIOS[scenario]
+    s = str(scenario)
+    if isinstance(scenario, Path) or s.endswith(".xml") or "/" in s or "\\" in s:
+        path = Path(s).expanduser()
+        if not path.is_file():
+            raise ScenarioError(f"network file {path} does not exist; give the path of a SUMO .net.xml")
+        return sumo_scenarios.custom_spec(path.resolve())
+    known = ", ".join(sorted(sumo_scenarios.SCENARIOS))
+    raise ScenarioError(f"unknown scenario {s!r}; known scenarios: {known} (or give the path of a SUMO .net.xml)")
+
+
+@dataclass
+class LaneGeom:
+    """A lane's geometry as the env uses it."""
+
+    id: str
+    shape: FloatArray
+    width: float
+    internal: bool
+    passenger: bool
+    parking: bool
+
+
+@dataclass
+class Route:
+    """An ego route: lane ids and pre-recorded waypoints every :data:`WAYPOINT_SPACING_M` metres."""
+
+    lanes: list[str]
+    edges: list[str]
+    waypoints: FloatArray
+    tangents: FloatArray = field(init=False)
+    """Unit direction of travel at each waypoint."""
+
+    def __post_init__(self) -> None:
+        t = np.gradient(self.waypoints, axis=0)
+        self.tangents = t / np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-12)
+
+    @property
+    def length_m(self) -> float:
+        return (len(self.waypoints) - 1) * WAYPOINT_SPACING_M
+
+    def heading(self, index: int) -> float:
+        t = self.tangents[index]
+        return math.atan2(t[1], t[0])
+
+
+@dataclass(frozen=True)
+class MapFrame:
+    """Pixel grid of a map raster: pixel (col, row) covers x0 + col*res, y1 - row*res."""
+
+    x0: float
+    y1: float
+    res: float
+    width: int
+    height: int
+
+    def to_px(self, pts: FloatArray) -> FloatArray:
+        p = np.asarray(pts, dtype=np.float64)
+        return np.stack([(p[..., 0] - self.x0) / self.res, (self.y1 - p[..., 1]) / self.res], axis=-1)
+
+
+class Scenario:
+    """A loaded road network with its rasters and route sampler. Build with :func:`load_scenario`."""
+
+    def __init__(self, spec: ScenarioSpec) -> None:
+        self.spec = spec
+        path = spec.net_file
+        if not path.is_file():
+            raise ScenarioError(
+                f"network file {path} of scenario {spec.name!r} is missing; rebuild it with "
+                "'python -m sumo_scenarios build'"
+            )
+        try:
+            net = sumolib.net.readNet(str(path), withInternal=True)
+        except (xml.sax.SAXException, ValueError, KeyError, IndexError, AttributeError, TypeError) as e:
+            raise ScenarioError(
+                f"network file {path} is not a valid SUMO network ({type(e).__name__}: {e}); "
+                "regenerate it with netconvert"
+            ) from None
+        self.net = net
+        self.lanes: dict[str, LaneGeom] = {}
+        for edge in net.getEdges(withInternal=True):
+            func = edge.getFunction()
+            if func in ("walkingarea", "crossing"):
+                continue
+            for lane in edge.getLanes():
+                shape = np.asarray(lane.getShape(), dtype=np.float64)
+                if len(shape) < 2:
+                    continue
+                passenger = lane.allows("passenger")
+                parking = lane.allows("custom1") and not passenger
+                if not (passenger or parking):
+                    continue
+                self.lanes[lane.getID()] = LaneGeom(
+                    id=lane.getID(),
+                    shape=shape[:, :2],
+                    width=float(lane.getWidth()),
+                    internal=func == "internal",
+                    passenger=passenger,
+                    parking=parking,
+                )
+        self.walkingareas = [
+            np.asarray(lane.getShape(), dtype=np.float64)[:, :2]
+            for edge in net.getEdges(withInternal=True)
+            if edge.getFunction() == "walkingarea"
+            for lane in edge.getLanes()
+            if len(lane.getShape()) >= 3
+        ]
+        self.junctions = [
+            np.asarray(node.getShape(), dtype=np.float64)[:, :2]
+            for node in net.getNodes()
+            if len(node.getShape()) >= 3 and any(e.allows("passenger") for e in node.getIncoming())
+        ]
+        self.start_lanes = [
+            lid for lid, g in self.lanes.items() if g.passenger and not g.internal and polyline_length(g.shape) >= 20
+        ]
+        if not self.start_lanes:
+            raise ScenarioError(
+                f"network {path} has no drivable route: no lane of at least 20 m allows passenger cars; "
+                "use a network with roads for cars"
+            )
+        pts = np.concatenate([g.shape for g in self.lanes.values()])
+        pad = 60.0
+        self.bounds = (
+            float(pts[:, 0].min() - pad),
+            float(pts[:, 1].min() - pad),
+            float(pts[:, 0].max() + pad),
+            float(pts[:, 1].max() + pad),
+        )
+        self._layers: dict[float, tuple[MapFrame, np.ndarray, np.ndarray]] = {}
+        self._dilated: dict[tuple[float, float], np.ndarray] = {}
+        self._graph: dict[str, list[tuple[list[str], str, float]]] = {}
+        self._lengths: dict[str, float] = {}
+        self._lane_edge: dict[str, str] = {}
+
+    # ----------------------------------------------------------------------------------------------------------
+    # rasters
+
+    def frame(self, res: float) -> MapFrame:
+        x0, y0, x1, y1 = self.bounds
+        return MapFrame(
+            x0=x0,
+            y1=y1,
+            res=res,
+            width=int(math.ceil((x1 - x0) / res)),
+            height=int(math.ceil((y1 - y0) / res)),
+        )
+
+    def layers(self, res: float) -> tuple[MapFrame, np.ndarray, np.ndarray]:
+        """(frame, drivable mask, lane-marking mask) at ``res`` m/px; uint8 0/255, cached."""
+        if res not in self._layers:
+            fr = self.frame(res)
+            drivable = np.zeros((fr.height, fr.width), np.uint8)
+            markings = np.zeros_like(drivable)
+            shift = 4
+            scale = 1 << shift
+            for poly in self.junctions:
+                cv2.fillPoly(drivable, [np.round(fr.to_px(poly) * scale).astype(np.int32)], 255, cv2.LINE_8, shift)
+            if self.walkingareas:
+                walk = np.zeros_like(drivable)
+                for poly in self.walkingareas:
+                    cv2.fillPoly(walk, [np.round(fr.to_px(poly) * scale).astype(np.int32)], 255, cv2.LINE_8, shift)
+                drivable &= ~walk
+            for g in self.lanes.values():
+                thick = max(1, int(round(g.width / res)))
+                px = np.round(fr.to_px(g.shape) * scale).astype(np.int32)
+                cv2.polylines(drivable, [px], False, 255, thick, cv2.LINE_8, shift)
+            mark_thick = max(1, int(round(0.15 / res)))
+            for g in self.lanes.values():
+                if g.internal:
+                    continue
+                for side in (-0.5, 0.5):
+                    line = offset_polyline(g.shape, side * g.width)
+                    px = np.round(fr.to_px(line) * scale).astype(np.int32)
+                    cv2.polylines(markings, [px], False, 255, mark_thick, cv2.LINE_8, shift)
+            markings &= drivable | cv2.dilate(drivable, np.ones((3, 3), np.uint8))
+            self._layers[res] = (fr, drivable, markings)
+        return self._layers[res]
+
+    def offroad_mask(self, res: float, tolerance_m: float) -> tuple[MapFrame, np.ndarray]:
+        """Drivable mask at ``res`` m/px grown by ``tolerance_m`` (what the off-road test reads)."""
+        fr, drivable, _ = self.layers(res)
+        key = (res, tolerance_m)
+        if key not in self._dilated:
+            r = int(round(tolerance_m / res))
+            if r > 0:
+                kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+                self._dilated[key] = cv2.dilate(drivable, kernel)
+            else:
+                self._dilated[key] = drivable
+        return fr, self._dilated[key]
+
+    def is_drivable(self, points: FloatArray, res: float, tolerance_m: float = 0.0) -> np.ndarray:
+        """For each world point (N, 2): does it lie on the drivable area?"""
+        fr, mask = self.offroad_mask(res, tolerance_m)
+        px = fr.to_px(points)
+        c = np.rint(px[:, 0]).astype(np.int64)
+        r = np.rint(px[:, 1]).astype(np.int64)
+        inside = (c >= 0) & (c < fr.width) & (r >= 0) & (r < fr.height)
+        out = np.zeros(len(px), dtype=bool)
+        out[inside] = mask[r[inside], c[inside]] > 0
+        return out
+
+    # ----------------------------------------------------------------------------------------------------------
+    # routes
+
+    def _next_lanes(self, lane_id: str) -> list[tuple[list[str], str, float]]:
+        """Ways on from a lane: (internal lanes passed, next normal lane, length added) per passenger connection."""
+        cached = self._graph.get(lane_id)
+        if cached is not None:
+            return cached
+        lane = self.net.getLane(lane_id)
+        out = []
+        for c in lane.getOutgoing():
+            to = c.getToLane()
+            if not to.allows("passenger") or c.getDirection() in ("t", "T"):
+                continue
+            vias: list[str] = []
+            via = c.getViaLaneID()
+            guard = 0
+            while via and guard < 8:
+                vias.append(via)
+                nxt = [cc for cc in self.net.getLane(via).getOutgoing() if cc.getToLane().getID() == to.getID()]
+                via = nxt[0].getViaLaneID() if nxt else ""
+                guard += 1
+            added = sum(self._lane_length(v) for v in [*vias, to.getID()])
+            out.append((vias, to.getID(), added))
+        self._graph[lane_id] = out
+        return out
+
+    def _lane_length(self, lane_id: str) -> float:
+        if lane_id not in self._lengths:
+            g = self.lanes.get(lane_id)
+            shape = g.shape if g is not None else np.asarray(self.net.getLane(lane_id).getShape())[:, :2]
+            self._lengths[lane_id] = polyline_length(shape)
+        return self._lengths[lane_id]
+
+    def _walk(self, rng: np.random.Generator, length_m: float, attempts: int) -> tuple[float, list[str]]:
+        best: tuple[float, list[str]] | None = None
+        for _ in range(attempts):
+            lane_id = self.start_lanes[int(rng.integers(len(self.start_lanes)))]
+            lanes = [lane_id]
+            total = self._lane_length(lane_id)
+            while total < length_m:
+                options = self._next_lanes(lanes[-1])
+                if not options:
+                    break
+                vias, nxt, added = options[int(rng.integers(len(options)))]
+                lanes.extend(vias)
+                lanes.append(nxt)
+                total += added
+            if best is None or total > best[0]:
+                best = (total, lanes)
+            if total >= length_m:
+                break
+        assert best is not None
+        if best[0] < MIN_ROUTE_M:
+            raise ScenarioError(
+                f"network {self.spec.net_file} has no drivable route: the longest passenger-car route found is "
+                f"{best[0]:.0f} m, need at least {MIN_ROUTE_M:.0f} m; use a network with connected roads for cars"
+            )
+        return best
+
+    def sample_route(self, rng: np.random.Generator, length_m: float, attempts: int = 40) -> Route:
+        """A random ego route of about ``length_m`` metres (the longest of ``attempts`` if none is that long)."""
+        return self._make_route(self._walk(rng, length_m, attempts)[1])
+
+    def _make_route(self, lanes: list[str]) -> Route:
+        pieces = []
+        for lid in lanes:
+            shape = (
+                self.lanes[lid].shape
+                if lid in self.lanes
+                else np.asarray(self.net.getLane(lid).getShape(), dtype=np.float64)[:, :2]
+            )
+            pieces.append(shape)
+        pts = np.concatenate(pieces)
+        wps = resample_polyline(pts, WAYPOINT_SPACING_M)
+        return Route(lanes=lanes, edges=self._edges_of(lanes), waypoints=wps)
+
+    def sample_traffic_route(self, rng: np.random.Generator, length_m: float) -> tuple[list[str], str, float]:
+        """A random route for a background vehicle: (edge ids, first lane id, length of the first lane in m)."""
+        lanes = self._walk(rng, length_m, attempts=3)[1]
+        return self._edges_of(lanes), lanes[0], self._lane_length(lanes[0])
+
+    def _edges_of(self, lanes: list[str]) -> list[str]:
+        """The normal edges a lane sequence passes, in order."""
+        edges: list[str] = []
+        for lid in lanes:
+            e = self._lane_edge.get(lid)
+            if e is None:
+                edge = self.net.getLane(lid).getEdge()
+                e = self._lane_edge[lid] = "" if edge.getFunction() == "internal" else edge.getID()
+            if e and (not edges or edges[-1] != e):
+                edges.append(e)
+        return edges
+
+    def lane_point(self, lane_id: str, pos_m: float) -> tuple[float, float]:
+        """World position ``pos_m`` metres along a lane."""
+        shape = self.lanes[lane_id].shape
+        seg = np.hypot(*np.diff(shape, axis=0).T)
+        s = np.concatenate([[0.0], np.cumsum(seg)])
+        return float(np.interp(pos_m, s, shape[:, 0])), float(np.interp(pos_m, s, shape[:, 1]))
+
+    # ----------------------------------------------------------------------------------------------------------
+    # parked cars
+
+    def sample_parked_cars(self, rng: np.random.Generator, density_per_100m: float) -> FloatArray:
+        """Boxes (N, 5) = (x, y, yaw, length, width) of parked cars on parking lanes."""
+        boxes = []
+        for g in self.lanes.values():
+            if not g.parking or g.internal:
+                continue
+            length = polyline_length(g.shape)
+            usable = length - 16.0
+            if usable < PARKED_CAR_LENGTH_M:
+                continue
+            n = rng.poisson(density_per_100m * usable / 100.0)
+            slots = int(usable // 6.5)
+            if n == 0 or slots == 0:
+                continue
+            chosen = np.sort(rng.choice(slots, size=min(n, slots), replace=False))
+            wps = resample_polyline(g.shape, 0.5)
+            for k in chosen:
+                s = 8.0 + 6.5 * k + PARKED_CAR_LENGTH_M / 2 + 1.0
+                i = min(int(s / 0.5), len(wps) - 2)
+                d = wps[i + 1] - wps[i]
+                boxes.append([wps[i][0], wps[i][1], math.atan2(d[1], d[0]), PARKED_CAR_LENGTH_M, PARKED_CAR_WIDTH_M])
+        return np.asarray(boxes, dtype=np.float64).reshape(-1, 5)
+
+
+@lru_cache(maxsize=4)
+def _load_cached(spec: ScenarioSpec, mtime_ns: int) -> Scenario:
+    return Scenario(spec)
+
+
+def load_scenario(scenario: str | Path | ScenarioSpec) -> Scenario:
+    """Load (and cache per process) a scenario by name, path or spec."""
+    spec = scenario if isinstance(scenario, ScenarioSpec) else resolve(scenario)
+    try:
+        mtime = spec.net_file.stat().st_mtime_ns
+    except FileNotFoundError:
+        raise ScenarioError(
+            f"network file {spec.net_file} of scenario {spec.name!r} is missing; "
+            "rebuild it with 'python -m sumo_scenarios build'"
+        ) from None
+    return _load_cached(spec, mtime)

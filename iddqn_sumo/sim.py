@@ -1,0 +1,238 @@
+"""The one module that talks to SUMO (libsumo, or traci for sumo-gui).
+
+:class:`SumoSim` owns start, step, the seeded background traffic's insertion, the ego's placement and an
+idempotent close. libsumo holds a single simulation per process and silently replaces a running one when started
+again, so this module keeps a process-wide owner and refuses a second live :class:`SumoSim`; parallel envs must
+live in subprocesses (``gymnasium.vector.AsyncVectorEnv``).
+
+The ego is a SUMO vehicle placed each step with ``vehicle.moveToXY(..., keepRoute=2)`` at its front bumper, so
+background traffic sees it and brakes for it; the ego's motion itself comes from :mod:`.dynamics`.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import shutil
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .config import EgoConfig, SimConfig
+from .errors import SimulationError
+from .geometry import FloatArray, sumo_angle_to_yaw
+
+EGO_ID = "ego"
+EGO_TYPE = "ego_t"
+BG_TYPE = "bg_t"
+BG_LENGTH_M = 4.5
+BG_WIDTH_M = 1.8
+
+_OWNER: SumoSim | None = None
+
+
+def _backend(gui: bool) -> Any:
+    if gui:
+        import traci
+
+        return traci
+    import libsumo
+
+    return libsumo
+
+
+class SumoSim:
+    """One SUMO simulation of one network.
+
+    ``reset(seed)`` (re)starts the simulation with that SUMO seed; the first call starts SUMO, later ones reload it
+    in place (``simulation.load``, a few ms), which clears all vehicles.
+    """
+
+    def __init__(self, net_file: Path, cfg: SimConfig, ego: EgoConfig) -> None:
+        self.net_file = Path(net_file)
+        self.cfg = cfg
+        self.ego_cfg = ego
+        self._sumo: Any = None
+        self._running = False
+        self._bg_ids: list[str] = []
+        self._n_added = 0
+        self._episode = 0
+
+    # ----------------------------------------------------------------------------------------------------------
+    # lifecycle
+
+    def _args(self, seed: int) -> list[str]:
+        return [
+            "-n", str(self.net_file),
+            "--step-length", f"{self.cfg.step_length_s}",
+            "--time-to-teleport", "-1",
+            "--collision.action", "warn",
+            "--collision.mingap-factor", "0",
+            "--collision.check-junctions", "true",
+            "--ignore-route-errors", "true",
+            "--no-step-log", "true",
+            "--no-warnings", "true",
+            "--duration-log.disable", "true",
+            "--seed", str(int(seed) % (2**31 - 1)),
+            *self.cfg.extra_args,
+        ]  # fmt: skip
+
+    def reset(self, seed: int) -> None:
+        """Start the simulation (first call) or clear it for a new episode (later calls).
+
+        The first call starts SUMO with ``--seed seed``. Later calls remove every vehicle instead of reloading the
+        network (~0.1 ms instead of ~8 ms; with random actions an episode is ~15 steps, so a reload would dominate).
+        This keeps episodes reproducible because nothing in our SUMO set-up draws random numbers: background
+        drivers have no dawdling (sigma = 0) and no speed deviation, and every departure is explicit; their
+        variety comes from the env's seeded generator.
+        """
+        global _OWNER
+        if _OWNER is not None and _OWNER is not self:
+            raise SimulationError(
+                "libsumo runs one simulation per process and another env already holds it; close() that env "
+                "first, or run envs in subprocesses (gymnasium.vector.AsyncVectorEnv)"
+            )
+        try:
+            if not self._running:
+                self._sumo = _backend(self.cfg.gui)
+                binary = "sumo-gui" if self.cfg.gui else "sumo"
+                exe = shutil.which(binary) or binary
+                self._sumo.start([exe, *self._args(seed)])
+                self._running = True
+                _OWNER = self
+                self._define_types()
+            else:
+                self._clear()
+        except SimulationError:
+            raise
+        except Exception as e:  # libsumo raises its own TraCIException / FatalTraCIError
+            self.close()
+            raise SimulationError(f"SUMO failed on {self.net_file}: {e}") from None
+        self._bg_ids = []
+        self._episode += 1
+        self._n_added = 0
+
+    def _define_types(self) -> None:
+        s = self._sumo
+        s.vehicletype.copy("DEFAULT_VEHTYPE", EGO_TYPE)
+        s.vehicletype.setLength(EGO_TYPE, self.ego_cfg.length_m)
+        s.vehicletype.setWidth(EGO_TYPE, self.ego_cfg.width_m)
+        s.vehicletype.setColor(EGO_TYPE, (220, 30, 30, 255))
+        s.vehicletype.copy("DEFAULT_VEHTYPE", BG_TYPE)
+        s.vehicletype.setLength(BG_TYPE, BG_LENGTH_M)
+        s.vehicletype.setWidth(BG_TYPE, BG_WIDTH_M)
+        s.vehicletype.setMinGap(BG_TYPE, 2.5)
+        s.vehicletype.setSpeedDeviation(BG_TYPE, 0.0)
+        s.vehicletype.setImperfection(BG_TYPE, 0.0)
+
+    def _clear(self) -> None:
+        s = self._sumo
+        for vid in dict.fromkeys((*s.vehicle.getIDList(), *s.simulation.getPendingVehicles())):
+            try:
+                s.vehicle.unsubscribe(vid)  # a subscription of a removed vehicle makes the next step raise
+                s.vehicle.remove(vid)
+            except s.TraCIException:  # already gone (e.g. arrived this step)
+                pass
+        s.simulationStep()
+
+    def close(self) -> None:
+        """End the simulation; safe to call any number of times."""
+        global _OWNER
+        if self._running:
+            with contextlib.suppress(Exception):  # already dead: nothing to release
+                self._sumo.close()
+            self._running = False
+        if _OWNER is self:
+            _OWNER = None
+
+    @property
+    def running(self) -> bool:
+        return self._running
+
+    def __del__(self) -> None:  # pragma: no cover - best effort at interpreter exit
+        with contextlib.suppress(Exception):
+            self.close()
+
+    # ----------------------------------------------------------------------------------------------------------
+    # stepping and vehicles
+
+    def step(self) -> None:
+        """One SUMO step of ``step_length_s``."""
+        self._sumo.simulationStep()
+
+    def add_ego(self, edges: list[str], lane_index: int, pos_m: float) -> None:
+        """Insert the ego on the first edge of its route (it is placed by :meth:`move_ego` before each step)."""
+        s = self._sumo
+        rid = f"ego_r{self._episode}"
+        s.route.add(rid, edges[:1])
+        s.vehicle.add(
+            EGO_ID, rid, typeID=EGO_TYPE, depart="now", departLane=str(lane_index),
+            departPos=f"{max(pos_m, 0.0):.2f}", departSpeed="0",
+        )  # fmt: skip
+        s.vehicle.setSpeedMode(EGO_ID, 0)
+        s.vehicle.setLaneChangeMode(EGO_ID, 0)
+
+    def move_ego(self, x_front: float, y_front: float, sumo_angle_deg: float, speed: float) -> None:
+        """Place the ego's front bumper at (x, y) with SUMO heading ``sumo_angle_deg`` (takes effect next step)."""
+        s = self._sumo
+        s.vehicle.moveToXY(EGO_ID, "", -1, x_front, y_front, sumo_angle_deg, 2)
+        s.vehicle.setSpeed(EGO_ID, speed)
+
+    def add_background(self, edges: list[str], depart_pos_m: float, speed_factor: float) -> str:
+        """Insert one background vehicle on a random route; returns its id."""
+        s = self._sumo
+        vid = f"bg{self._episode}_{self._n_added}"
+        self._n_added += 1
+        s.route.add(f"r_{vid}", edges)
+        s.vehicle.add(
+            vid, f"r_{vid}", typeID=BG_TYPE, depart="now", departLane="best",
+            departPos=f"{depart_pos_m:.2f}", departSpeed="desired",
+        )  # fmt: skip
+        s.vehicle.setSpeedFactor(vid, speed_factor)
+        s.vehicle.subscribe(vid, [s.constants.VAR_POSITION, s.constants.VAR_ANGLE, s.constants.VAR_SPEED])
+        self._bg_ids.append(vid)
+        return vid
+
+    def background_count(self) -> int:
+        """Background vehicles that are in the network or waiting to be inserted."""
+        return len(self._bg_ids)
+
+    def background_states(self) -> FloatArray:
+        """(N, 6) = centre x, y, yaw (rad), speed (m/s), length, width of the background vehicles in the network.
+
+        SUMO reports the front bumper; the centre is half a length behind it. Vehicles that have arrived are
+        dropped from the list.
+        """
+        s = self._sumo
+        res = s.vehicle.getAllSubscriptionResults()
+        pos_k, ang_k, spd_k = s.constants.VAR_POSITION, s.constants.VAR_ANGLE, s.constants.VAR_SPEED
+        alive = []
+        rows = []
+        pending: set[str] | None = None
+        for vid in self._bg_ids:
+            r = res.get(vid)
+            if r is None:
+                # not inserted yet (keep) or arrived (drop)
+                if pending is None:
+                    pending = set(s.simulation.getPendingVehicles())
+                if vid in pending:
+                    alive.append(vid)
+                continue
+            alive.append(vid)
+            x, y = r[pos_k]
+            rows.append((x, y, sumo_angle_to_yaw(r[ang_k]), r[spd_k]))
+        self._bg_ids = alive
+        if not rows:
+            return np.zeros((0, 6))
+        a = np.asarray(rows, dtype=np.float64)
+        half = BG_LENGTH_M / 2
+        a[:, 0] -= half * np.cos(a[:, 2])
+        a[:, 1] -= half * np.sin(a[:, 2])
+        return np.concatenate([a, np.tile([BG_LENGTH_M, BG_WIDTH_M], (len(a), 1))], axis=1)
+
+    # state forking (for true counterfactual rollouts in later work)
+    def save_state(self, path: Path) -> None:
+        self._sumo.simulation.saveState(str(path))
+
+    def load_state(self, path: Path) -> None:
+        self._sumo.simulation.loadState(str(path))

@@ -1,0 +1,46 @@
+"""Small SUMO networks built on the fly with netconvert, for bring-your-own-network and bad-input tests."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+
+def netconvert(tmp: Path, nodes: str, edges: str, name: str = "net", extra: tuple[str, ...] = ()) -> Path:
+    """Build ``tmp/name.net.xml`` from node and edge XML bodies."""
+    (tmp / f"{name}.nod.xml").write_text(f"<nodes>{nodes}</nodes>")
+    (tmp / f"{name}.edg.xml").write_text(f"<edges>{edges}</edges>")
+    out = tmp / f"{name}.net.xml"
+    exe = shutil.which("netconvert") or "netconvert"
+    subprocess.run(
+        [exe, "-n", str(tmp / f"{name}.nod.xml"), "-e", str(tmp / f"{name}.edg.xml"), "-o", str(out),
+         "--no-turnarounds", "true", "--offset.disable-normalization", "true", *extra],
+        check=True, capture_output=True,
+    )  # fmt: skip
+    return out
+
+
+def city_net(tmp: Path) -> Path:
+    """An OSM-like block: 2-lane main road, sidewalks, bike lanes, crossings and walking areas, internal lanes."""
+    nodes = "".join(
+        f'<node id="{n}" x="{x}" y="{y}" type="priority"/>'
+        for n, x, y in [
+            ("a", 0, 0),
+            ("b", 200, 0),
+            ("c", 200, 200),
+            ("d", 0, 200),
+            ("e", 400, 0),
+            ("f", 400, 200),
+        ]
+    )
+    edges = []
+    for u, v, lanes in [("a", "b", 2), ("b", "e", 2), ("e", "f", 1), ("f", "c", 1), ("c", "d", 1), ("d", "a", 1),
+                        ("b", "c", 1)]:  # fmt: skip
+        for f, t in ((u, v), (v, u)):
+            edges.append(f'<edge id="{f}{t}" from="{f}" to="{t}" numLanes="{lanes}" speed="11.0"/>')
+    return netconvert(
+        tmp, nodes, "".join(edges), "city",
+        ("--sidewalks.guess", "true", "--bikelanes.guess", "true", "--crossings.guess", "true",
+         "--walkingareas", "true", "--default.junctions.radius", "12"),
+    )  # fmt: skip
