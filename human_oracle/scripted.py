@@ -1,0 +1,256 @@
+"""A scripted "human" driver: pure pursuit on the route, obstacle avoidance, and human-like imperfection.
+
+Every human source of the toolkit (this scripted driver, a recording, a person at the keyboard) is a policy with
+the same interface, ``act(obs, info) -> int``, returning one of the env's discrete steering actions.
+
+The driver reads what a human sees of the road: the route ahead (``info['route_ahead']``, ego frame), nearby
+obstacles (``info['obstacles']``) and the drivable-area channel of the newest raster frame (``obs['image']``).
+
+* **Pure pursuit** (Coulter 1992): aim at the route point ``lookahead_s * speed`` metres ahead of the rear axle,
+  steer ``delta = atan(2 L sin(alpha) / l_d)``.
+* **Avoidance**: the driver predicts every obstacle at constant velocity over ``horizon_s`` and, if one would come
+  within the car's corridor, shifts its aim sideways to the smallest lateral offset (from a fixed list) whose
+  corridor stays clear and on drivable ground; it returns to the route once clear.
+* **Imperfection**: ``reaction_delay_s`` (acts on what it saw that long ago), Gaussian ``steer_noise_deg`` on the
+  angle, both scaled by ``1 - skill``; ``skill = 1`` is the best driver (no delay, no noise).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from iddqn_sumo.config import EgoConfig, ObsConfig, _check
+from iddqn_sumo.dynamics import steer_deg_to_action
+
+OFFSETS_M = (0.0, 1.2, -1.2, 2.4, -2.4, 3.4, -3.4)
+SHIFT_TIME_S = 1.2
+AIM_RATE_MPS = 3.0
+"""Fastest sideways motion of the pure-pursuit aim point when the chosen offset changes (m/s)."""
+ROAD_MARGIN_M = 0.5
+"""Road the avoidance wants beyond each side of the car when it shifts (m)."""
+"""Time the car needs to move to a new lateral offset, in the avoidance's prediction (s)."""
+"""Lateral aim offsets tried by the avoidance, in order of preference (m, positive = left)."""
+
+
+@dataclass(frozen=True)
+class DriverConfig:
+    """The scripted driver's behaviour."""
+
+    skill: float = 1.0
+    """1 = best driver (no delay, no noise); 0 = the full ``reaction_delay_s`` and ``steer_noise_deg`` (1)."""
+    reaction_delay_s: float = 0.3
+    """Reaction delay at skill 0 (s)."""
+    steer_noise_deg: float = 6.0
+    """Standard deviation of the steering noise at skill 0 (deg)."""
+    lookahead_s: float = 0.7
+    """Pure-pursuit look-ahead as time at the current speed (s)."""
+    lookahead_min_m: float = 4.0
+    """Shortest look-ahead distance (m)."""
+    avoid: bool = True
+    """Steer around obstacles predicted to enter the car's corridor."""
+    horizon_s: float = 3.0
+    """How far ahead in time obstacles are predicted (s)."""
+    margin_m: float = 0.6
+    """Clearance kept to obstacles, on top of half the widths (m)."""
+    seed: int = 0
+    """Seed of the driver's own noise generator (separate from the env's)."""
+
+    def __post_init__(self) -> None:
+        _check(0.0 <= self.skill <= 1.0, "driver.skill must lie in [0, 1]")
+        _check(self.reaction_delay_s >= 0 and self.steer_noise_deg >= 0, "driver delay and noise must be >= 0")
+        _check(self.lookahead_s > 0 and self.lookahead_min_m > 0, "driver look-ahead must be > 0")
+        _check(self.horizon_s > 0 and self.margin_m >= 0, "driver horizon must be > 0 and margin >= 0")
+
+
+class ScriptedDriver:
+    """``act(obs, info) -> action``: the scripted human."""
+
+    def __init__(
+        self,
+        config: DriverConfig | None = None,
+        ego: EgoConfig | None = None,
+        obs: ObsConfig | None = None,
+        step_length_s: float = 0.1,
+    ) -> None:
+        self.cfg = config or DriverConfig()
+        self.ego = ego or EgoConfig()
+        self.obs_cfg = obs
+        self.dt = step_length_s
+        delay_steps = int(round(self.cfg.reaction_delay_s * (1.0 - self.cfg.skill) / step_length_s))
+        self._seen: deque[tuple[dict[str, Any], dict[str, Any]]] = deque(maxlen=delay_steps + 1)
+        self._rng = np.random.default_rng(self.cfg.seed)
+        self._offset = 0.0
+        self._aim = 0.0
+
+    def reset(self, seed: int | None = None) -> None:
+        """Forget the past (call at every episode start); ``seed`` reseeds the noise."""
+        self._seen.clear()
+        self._offset = 0.0
+        self._aim = 0.0
+        if seed is not None:
+            self._rng = np.random.default_rng(seed)
+
+    # ----------------------------------------------------------------------------------------------------------
+
+    def act(self, obs: dict[str, np.ndarray], info: dict[str, Any]) -> int:
+        """The action this driver takes now."""
+        self._seen.append((obs, info))
+        obs_d, info_d = self._seen[0]  # what it saw reaction_delay ago
+        steer = self.steer_deg(obs_d, info_d)
+        noise = self.cfg.steer_noise_deg * (1.0 - self.cfg.skill)
+        if noise > 0:
+            steer += float(self._rng.normal(0.0, noise))
+        return steer_deg_to_action(steer, self.ego)
+
+    def steer_deg(self, obs: dict[str, np.ndarray], info: dict[str, Any]) -> float:
+        """The noise-free steering angle for what is seen in (obs, info) (deg)."""
+        path = np.asarray(info["route_ahead"], dtype=np.float64)
+        speed = float(info.get("speed_kmh", 36.0)) / 3.6
+        if self.cfg.avoid:
+            self._offset = self._choose_offset(obs, info, path, speed)
+        # move the aim toward the chosen offset at a bounded lateral rate: no bang-bang swerves
+        step = AIM_RATE_MPS * self.dt
+        self._aim += float(np.clip(self._offset - self._aim, -step, step))
+        aim_path = _offset_path(path, self._aim) if self._aim else path
+        return self._pure_pursuit(aim_path, speed)
+
+    def _pure_pursuit(self, path: np.ndarray, speed: float) -> float:
+        lr = self.ego.rear_axle_to_cg_m
+        wb = self.ego.wheelbase_m
+        ld = max(self.cfg.lookahead_min_m, self.cfg.lookahead_s * speed)
+        rel = path - np.array([-lr, 0.0])
+        dist = np.hypot(rel[:, 0], rel[:, 1])
+        idx = np.nonzero((dist >= ld) & (rel[:, 0] > 0))[0]
+        target = rel[idx[0]] if len(idx) else rel[-1]
+        alpha = math.atan2(target[1], target[0])
+        ld_eff = max(float(np.hypot(*target)), 1e-3)
+        return math.degrees(math.atan(2.0 * wb * math.sin(alpha) / ld_eff))
+
+    # ----------------------------------------------------------------------------------------------------------
+    # avoidance
+
+    def _choose_offset(self, obs: dict[str, np.ndarray], info: dict[str, Any], path: np.ndarray, speed: float) -> float:
+        """The lateral aim offset: the route itself when it is clear; otherwise, among the offsets with road under
+        them, a clear one nearest the current offset (commit to a chosen side), else the one with most clearance."""
+        obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
+        obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
+        if not len(obstacles) or self._clearance(0.0, obstacles, path, speed) >= 0.0:
+            return 0.0
+        best, best_key = self._offset, None
+        for off in OFFSETS_M:
+            if off != 0.0 and not self._on_road(obs, path, off):
+                continue
+            c = self._clearance(off, obstacles, path, speed)
+            key = (c >= 0.0, -abs(off - self._offset) if c >= 0.0 else c)
+            if best_key is None or key > best_key:
+                best, best_key = off, key
+        return best
+
+    def _clear(self, offset: float, obstacles: np.ndarray, path: np.ndarray, speed: float) -> bool:
+        return self._clearance(offset, obstacles, path, speed) >= 0.0
+
+    def _clearance(self, offset: float, obstacles: np.ndarray, path: np.ndarray, speed: float) -> float:
+        """Smallest predicted clearance (m; negative = a collision) when aiming ``offset`` beside the route.
+
+        Would the car, aiming ``offset`` metres beside the route, stay clear of every obstacle?
+
+        Everything is predicted in route coordinates (s along the route, d to its left): the car moves along s
+        at its speed while d eases to ``offset`` over ``SHIFT_TIME_S``; vehicles keep their d and move along the
+        route at their speed projected on it (they follow their lanes, also through curves); parked cars stand
+        still; animals walk straight at constant velocity.
+        """
+        if not len(obstacles):
+            return math.inf
+        worst = math.inf
+        pts = _with_origin(path)
+        seg = np.diff(pts, axis=0)
+        s_nodes = np.concatenate([[0.0], np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))])
+        times = np.arange(0.0, self.cfg.horizon_s + 1e-9, 0.2)
+        s0, d0 = _frenet(np.zeros((1, 2)), pts, s_nodes)
+        s_e = s0[0] + speed * times
+        d_e = d0[0] + (offset - d0[0]) * np.minimum(1.0, times / SHIFT_TIME_S)
+        for ob in obstacles:
+            kind = int(ob[7])
+            if kind == 3:  # animal: straight line at constant velocity
+                xy = ob[None, 0:2] + times[:, None] * ob[None, 3:5]
+                s_o, d_o = _frenet(xy, pts, s_nodes)
+            else:
+                s_c, d_c = _frenet(ob[None, 0:2], pts, s_nodes)
+                k = min(int(np.searchsorted(s_nodes, s_c[0])), len(seg) - 1)
+                t = seg[k] / max(float(np.hypot(*seg[k])), 1e-9)
+                v_s = float(ob[3] * t[0] + ob[4] * t[1]) if kind == 1 else 0.0
+                s_o = s_c[0] + v_s * times
+                d_o = np.full_like(times, d_c[0])
+                if s_c[0] < s0[0] - 1.0 and abs(d_c[0] - d0[0]) < 2.0:
+                    continue  # a vehicle behind us in our lane brakes for us
+            reach = (self.ego.length_m + max(ob[5], ob[6])) / 2 + self.cfg.margin_m
+            across = (self.ego.width_m + 2 * _half_extent_across(ob)) / 2 + self.cfg.margin_m
+            gap = np.maximum(np.abs(s_o - s_e) - reach, np.abs(d_o - d_e) - across)
+            worst = min(worst, float(gap.min()))
+        return worst
+
+    def _on_road(self, obs: dict[str, np.ndarray], path: np.ndarray, offset: float) -> bool:
+        """Does the drivable channel of the newest frame show road under both sides of the shifted car?"""
+        if offset == 0.0 or self.obs_cfg is None:
+            return True
+        cfg = self.obs_cfg
+        drivable = obs["image"][-3]  # newest frame, channel 0
+        p = _offset_path(path, offset)[:12]
+        res = cfg.m_per_px
+        edge = self.ego.width_m / 2 + ROAD_MARGIN_M
+        for lat in (-edge, edge):
+            n = np.stack([-np.gradient(p[:, 1]), np.gradient(p[:, 0])], axis=1)
+            n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-9)
+            q = p + lat * n
+            cols = np.rint(cfg.width_px / 2 - q[:, 1] / res).astype(int)
+            rows = np.rint(cfg.ego_row - q[:, 0] / res).astype(int)
+            ok = (cols >= 0) & (cols < cfg.width_px) & (rows >= 0) & (rows < cfg.height_px)
+            if (drivable[rows[ok], cols[ok]] < 40).any():
+                return False
+        return True
+
+
+def _half_extent_across(ob: np.ndarray) -> float:
+    """Half of an obstacle's extent across the ego's heading (m)."""
+    yaw = ob[2]
+    return 0.5 * (abs(ob[5] * math.sin(yaw)) + abs(ob[6] * math.cos(yaw)))
+
+
+def _with_origin(path: np.ndarray) -> np.ndarray:
+    """The route-ahead points with one more in front, at the nearest route waypoint (they start 2 m past it)."""
+    first = path[0] - (path[1] - path[0]) if len(path) > 1 else path[0]
+    return np.vstack([first, path])
+
+
+def _frenet(xy: np.ndarray, pts: np.ndarray, s_nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Arc length s and signed lateral offset d (left positive) of points (N, 2) relative to a polyline."""
+    a = pts[:-1]
+    ab = pts[1:] - a
+    len2 = np.maximum((ab**2).sum(axis=1), 1e-12)
+    rel = xy[:, None, :] - a[None, :, :]
+    u = np.clip((rel * ab[None]).sum(axis=2) / len2[None], 0.0, 1.0)
+    proj = a[None] + u[..., None] * ab[None]
+    dist2 = ((xy[:, None, :] - proj) ** 2).sum(axis=2)
+    k = np.argmin(dist2, axis=1)
+    idx = np.arange(len(xy))
+    seg_len = np.sqrt(len2[k])
+    s = s_nodes[k] + u[idx, k] * seg_len
+    cross = ab[k, 0] * rel[idx, k, 1] - ab[k, 1] * rel[idx, k, 0]
+    d = np.sign(cross) * np.sqrt(dist2[idx, k])
+    # beyond the ends, extrapolate along the end segments
+    before = (k == 0) & (u[idx, k] <= 0.0)
+    s[before] = -np.hypot(*(xy[before] - pts[0]).T) if before.any() else s[before]
+    return s, d
+
+
+def _offset_path(path: np.ndarray, offset: float) -> np.ndarray:
+    pts = np.vstack([[0.0, 0.0], path])
+    t = np.gradient(pts, axis=0)
+    t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-9)
+    n = np.stack([-t[:, 1], t[:, 0]], axis=1)
+    return (pts + offset * n)[1:]
