@@ -1,9 +1,10 @@
 """Animals crossing the road: Python-side obstacles (cheaper than SUMO pedestrians, see the SUMO findings note).
 
 Crossings start at random times (a Poisson process whose rate is the scenario's ``animal_rate_per_min`` times
-``AnimalConfig.rate_scale``, thinned to at most ``max_active`` animals on the road at once) at a random point of the ego's route between ``ahead_min_m`` and ``ahead_max_m`` ahead
-of it, from a random side, ``CROSS_HALF_WIDTH_M`` beside the route centreline, and walk straight across to the other
-side at a random speed. Background traffic does not react to animals; the ego must.
+``AnimalConfig.rate_scale``, thinned to at most ``max_active`` animals on the road at once) at a random point of
+the ego's route between ``ahead_min_m`` and ``ahead_max_m`` ahead of it, from a random side, ``CROSS_HALF_WIDTH_M``
+beside the route centreline, and walk straight across to the other side at a random speed. Background traffic does
+not react to animals; the ego must.
 """
 
 from __future__ import annotations

@@ -57,6 +57,8 @@ ROUTE_AHEAD_SPACING_M = 2.0
 MAX_OBSTACLES = 16
 """Rows of ``info['obstacles']`` (nearest first, zero-padded)."""
 OBSTACLE_RANGE_M = 120.0
+CRASH_CHECK_RADIUS_M = 8.0
+"""Only obstacles whose centre is this close to the ego's get the exact box-overlap test (m)."""
 KIND_VEHICLE, KIND_PARKED, KIND_ANIMAL = 1, 2, 3
 KIND_NAMES = {KIND_VEHICLE: "vehicle", KIND_PARKED: "parked_car", KIND_ANIMAL: "animal"}
 START_OFFSET_M = 5.0
@@ -122,6 +124,11 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         self.ego: dynamics.EgoState | None = None
         self._parked = np.zeros((0, 5))
         self._bg = np.zeros((0, 6))
+        # every obstacle of the current step: boxes (N, 5), world velocities (N, 2), kinds (N,), squared distances
+        self._ob_boxes = np.zeros((0, 5))
+        self._ob_vel = np.zeros((0, 2))
+        self._ob_kind = np.zeros(0, np.int64)
+        self._ob_d2 = np.zeros(0)
         self._route_index = 0
         self._return = 0.0
         self._steps = 0
@@ -159,6 +166,7 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         self.sim.step()
         self._bg = self.sim.background_states()
         self.animals.reset()
+        self._gather_obstacles()
         probs = np.asarray(self.scenario.spec.light_probabilities, dtype=np.float64)
         self._light_index = int(rng.choice(3, p=probs / probs.sum())) if cfg.light.enabled else 0
         self.rasterizer.set_light(self._light_index, rng)
@@ -198,6 +206,7 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         self._bg = self.sim.background_states()
         self._spawn_background(self._rng, initial=False)
         self.animals.step(dt, self._rng, self.route, self._route_index, WAYPOINT_SPACING_M)
+        self._gather_obstacles()
         self._steps += 1
         # crash test
         dist = self._update_route_index()
@@ -268,14 +277,16 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
             return
         budget = missing if initial else min(missing, 1)
         assert self.ego is not None
+        pool = self.scenario.traffic_pool(cfg.route_length_m)
         for _ in range(budget):
             for _try in range(6):
-                edges, lane_id, lane_len = self.scenario.sample_traffic_route(rng, cfg.route_length_m)
+                k = int(rng.integers(len(pool)))
+                edges, lane_id, lane_len = pool[k]
                 pos = float(rng.uniform(0, max(lane_len - 5.0, 0.1)))
                 px, py = self.scenario.lane_point(lane_id, pos)
                 if math.hypot(px - self.ego.x, py - self.ego.y) < cfg.min_spawn_distance_m:
                     continue
-                self.sim.add_background(edges, pos, float(np.clip(rng.normal(1.0, 0.1), 0.8, 1.2)))
+                self.sim.add_background(f"pool{k}", edges, pos, float(np.clip(rng.normal(1.0, 0.1), 0.8, 1.2)))
                 break
 
     def _update_route_index(self) -> float:
@@ -294,17 +305,46 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         c = self.cfg.ego
         return np.array([self.ego.x, self.ego.y, self.ego.yaw, c.length_m, c.width_m])
 
+    def _gather_obstacles(self) -> None:
+        """Collect this step's vehicles, parked cars and animals into one table (used by crash test, raster, info)."""
+        assert self.ego is not None
+        parts, vels, kinds = [], [], []
+        if len(self._bg):
+            b = self._bg
+            parts.append(b[:, [0, 1, 2, 4, 5]])
+            vels.append(np.column_stack([b[:, 3] * np.cos(b[:, 2]), b[:, 3] * np.sin(b[:, 2])]))
+            kinds.append(np.full(len(b), KIND_VEHICLE))
+        if len(self._parked):
+            parts.append(self._parked)
+            vels.append(np.zeros((len(self._parked), 2)))
+            kinds.append(np.full(len(self._parked), KIND_PARKED))
+        if self.animals.items:
+            parts.append(self.animals.boxes())
+            vels.append(self.animals.velocities())
+            kinds.append(np.full(len(self.animals.items), KIND_ANIMAL))
+        if parts:
+            self._ob_boxes = np.concatenate(parts)
+            self._ob_vel = np.concatenate(vels)
+            self._ob_kind = np.concatenate(kinds)
+            dx = self._ob_boxes[:, 0] - self.ego.x
+            dy = self._ob_boxes[:, 1] - self.ego.y
+            self._ob_d2 = dx * dx + dy * dy
+        else:
+            self._ob_boxes, self._ob_vel = np.zeros((0, 5)), np.zeros((0, 2))
+            self._ob_kind, self._ob_d2 = np.zeros(0, np.int64), np.zeros(0)
+
     def _crash_kind(self) -> str:
-        """'' if no crash, else 'offroad', 'vehicle', 'parked_car' or 'animal'."""
+        """'' if no crash, else 'vehicle', 'parked_car', 'animal' or 'offroad' (in that order of precedence)."""
         assert self.ego is not None
         ego = self._ego_box()
-        if len(self._bg) and boxes_overlap(ego, self._bg[:, [0, 1, 2, 4, 5]]).any():
-            return "vehicle"
-        if len(self._parked) and boxes_overlap(ego, self._parked).any():
-            return "parked_car"
-        animals = self.animals.boxes()
-        if len(animals) and boxes_overlap(ego, animals).any():
-            return "animal"
+        close = np.nonzero(self._ob_d2 < CRASH_CHECK_RADIUS_M**2)[0]
+        if len(close):
+            hit = boxes_overlap(ego, self._ob_boxes[close])
+            if hit.any():
+                kinds = set(self._ob_kind[close[hit]].tolist())
+                for k in (KIND_VEHICLE, KIND_PARKED, KIND_ANIMAL):
+                    if k in kinds:
+                        return KIND_NAMES[k]
         corners = box_corners(*ego)
         cc = self.cfg.crash
         if not self.scenario.is_drivable(corners, cc.mask_m_per_px, cc.offroad_tolerance_m).all():
@@ -318,20 +358,11 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         hi = min(len(self.route.waypoints), i + int(ahead_m / WAYPOINT_SPACING_M))
         return self.route.waypoints[lo:hi:4]
 
-    def _obstacle_boxes(self) -> np.ndarray:
-        parts = [self._parked, self.animals.boxes()]
-        if len(self._bg):
-            parts.append(self._bg[:, [0, 1, 2, 4, 5]])
-        return np.concatenate(parts) if any(len(p) for p in parts) else np.zeros((0, 5))
-
     def _render_frame(self) -> np.ndarray:
         assert self.ego is not None
         e = self.ego
-        boxes = self._obstacle_boxes()
-        if len(boxes):
-            near = np.hypot(boxes[:, 0] - e.x, boxes[:, 1] - e.y) < self.rasterizer.view_radius_m
-            boxes = boxes[near]
         r = self.rasterizer.view_radius_m
+        boxes = self._ob_boxes[self._ob_d2 < r * r]
         return self.rasterizer.frame(e.x, e.y, e.yaw, self._route_window(-r, r), boxes, self._rng)
 
     def _sensors(self) -> np.ndarray:
@@ -350,43 +381,24 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
 
     def _obstacle_table(self) -> np.ndarray:
         """(MAX_OBSTACLES, 8): x, y (ego frame, m), yaw (relative, rad), vx, vy (ego frame, m/s), length, width,
-        kind (1 vehicle, 2 parked car, 3 animal; 0 = empty row), nearest first."""
+        kind (1 vehicle, 2 parked car, 3 animal; 0 = empty row), nearest first, within OBSTACLE_RANGE_M."""
         assert self.ego is not None
         e = self.ego
-        rows = []
-        if len(self._bg):
-            b = self._bg
-            rows.append(
-                np.column_stack(
-                    [b[:, :3], b[:, 3] * np.cos(b[:, 2]), b[:, 3] * np.sin(b[:, 2]), b[:, 4:6],
-                     np.full(len(b), KIND_VEHICLE)]
-                )
-            )  # fmt: skip
-        if len(self._parked):
-            p = self._parked
-            z = np.zeros(len(p))
-            rows.append(np.column_stack([p[:, :3], z, z, p[:, 3:5], np.full(len(p), KIND_PARKED)]))
-        ab = self.animals.boxes()
-        if len(ab):
-            v = self.animals.velocities()
-            rows.append(np.column_stack([ab[:, :3], v, ab[:, 3:5], np.full(len(ab), KIND_ANIMAL)]))
         out = np.zeros((MAX_OBSTACLES, 8), np.float32)
-        if not rows:
+        within = np.nonzero(self._ob_d2 < OBSTACLE_RANGE_M**2)[0]
+        if not len(within):
             return out
-        t = np.concatenate(rows)
-        d = np.hypot(t[:, 0] - e.x, t[:, 1] - e.y)
-        keep = np.argsort(d)[:MAX_OBSTACLES]
-        keep = keep[d[keep] < OBSTACLE_RANGE_M]
-        t = t[keep]
-        loc = world_to_local(t[:, :2], e.x, e.y, e.yaw)
+        keep = within[np.argsort(self._ob_d2[within], kind="stable")[:MAX_OBSTACLES]]
+        b = self._ob_boxes[keep]
+        v = self._ob_vel[keep]
         c, s = math.cos(e.yaw), math.sin(e.yaw)
-        vloc = np.stack([t[:, 3] * c + t[:, 4] * s, -t[:, 3] * s + t[:, 4] * c], axis=1)
-        n = len(t)
-        out[:n, 0:2] = loc
-        out[:n, 2] = wrap_angle(t[:, 2] - e.yaw)
-        out[:n, 3:5] = vloc
-        out[:n, 5:7] = t[:, 5:7]
-        out[:n, 7] = t[:, 7]
+        n = len(keep)
+        out[:n, 0:2] = world_to_local(b[:, :2], e.x, e.y, e.yaw)
+        out[:n, 2] = wrap_angle(b[:, 2] - e.yaw)
+        out[:n, 3] = v[:, 0] * c + v[:, 1] * s
+        out[:n, 4] = -v[:, 0] * s + v[:, 1] * c
+        out[:n, 5:7] = b[:, 3:5]
+        out[:n, 7] = self._ob_kind[keep]
         return out
 
     def _info(

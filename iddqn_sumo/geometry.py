@@ -53,10 +53,18 @@ def boxes_overlap(ego: FloatArray, others: FloatArray) -> NDArray[np.bool_]:
     as overlapping. Vectorised over the N other boxes.
     """
     others = np.asarray(others, dtype=np.float64).reshape(-1, 5)
+    result = np.zeros(len(others), dtype=bool)
     if len(others) == 0:
-        return np.zeros(0, dtype=bool)
+        return result
     ex, ey, eyaw, el, ew = (float(v) for v in ego)
-    d = others[:, :2] - np.array([ex, ey])
+    # broad phase: boxes farther apart than their half-diagonals cannot touch
+    d_all = others[:, :2] - np.array([ex, ey])
+    reach = 0.5 * (math.hypot(el, ew) + np.hypot(others[:, 3], others[:, 4]))
+    near = (d_all**2).sum(axis=1) <= reach**2
+    if not near.any():
+        return result
+    others = others[near]
+    d = d_all[near]
     # axes: ego's two, then each other's two
     ea = np.array([[math.cos(eyaw), math.sin(eyaw)], [-math.sin(eyaw), math.cos(eyaw)]])  # (2, 2)
     oyaw = others[:, 2]
@@ -80,7 +88,20 @@ def boxes_overlap(ego: FloatArray, others: FloatArray) -> NDArray[np.bool_]:
         r_o = ohalf[:, k]
         r_e = ehalf[0] * np.abs(ax @ ea[0]) + ehalf[1] * np.abs(ax @ ea[1])
         separated |= dist > r_e + r_o
-    return ~separated
+    result[near] = ~separated
+    return result
+
+
+def boxes_corners(boxes: FloatArray) -> FloatArray:
+    """Corners (N, 4, 2) of boxes (N, 5) = (x, y, yaw, length, width), in :func:`box_corners` order."""
+    b = np.asarray(boxes, dtype=np.float64).reshape(-1, 5)
+    c, s = np.cos(b[:, 2]), np.sin(b[:, 2])
+    hl, hw = b[:, 3:4] / 2, b[:, 4:5] / 2
+    lx = np.concatenate([hl, hl, -hl, -hl], axis=1)  # (N, 4)
+    ly = np.concatenate([hw, -hw, -hw, hw], axis=1)
+    x = b[:, 0:1] + lx * c[:, None] - ly * s[:, None]
+    y = b[:, 1:2] + lx * s[:, None] + ly * c[:, None]
+    return np.stack([x, y], axis=-1)
 
 
 def polyline_length(points: FloatArray) -> float:

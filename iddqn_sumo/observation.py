@@ -20,7 +20,7 @@ import cv2
 import numpy as np
 
 from .config import LightConfig, ObsConfig
-from .geometry import FloatArray, box_corners, world_to_local
+from .geometry import FloatArray, box_corners, boxes_corners, world_to_local
 from .scenario import MapFrame, Scenario
 
 LIGHTS = ("day", "dusk", "night")
@@ -65,7 +65,8 @@ class Rasterizer:
         self.cfg = cfg
         self.light_cfg = light
         self.fr, drivable, markings = scenario.layers(cfg.m_per_px)
-        self.static = np.ascontiguousarray(np.dstack([drivable, markings // 2]))
+        self.drivable = drivable
+        self.markings = np.ascontiguousarray(markings // 2)
         self.col0 = cfg.width_px / 2.0
         self.row0 = float(cfg.ego_row)
         h, w = cfg.height_px, cfg.width_px
@@ -73,20 +74,27 @@ class Rasterizer:
         # how far from the ego anything can still be visible (m)
         self.view_radius_m = math.hypot(max(cfg.ego_row, h - cfg.ego_row), w / 2) * cfg.m_per_px + 6.0
         self.light = "day"
-        self._noise: np.ndarray | None = None
-        self._banks: dict[int, np.ndarray] = {}
+        self._noise: tuple[np.ndarray, np.ndarray] | None = None
+        self._banks: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self._lut: np.ndarray | None = None
         self._scale = 1.0
 
     def set_light(self, light_index: int, rng: np.random.Generator) -> None:
         """Choose the episode's light (``rng`` is unused: the noise bank is fixed, see NOISE_SEED)."""
         self.light = LIGHTS[light_index]
         self._scale = float(self.light_cfg.intensity[light_index])
+        self._lut = None if self._scale == 1.0 else (np.arange(256) * self._scale).astype(np.uint8)
         sigma = float(self.light_cfg.noise_std[light_index])
         if sigma > 0:
             if light_index not in self._banks:
-                shape = (NOISE_BANK, 3, self.cfg.height_px, self.cfg.width_px)
+                shape = (NOISE_BANK, 3 * self.cfg.height_px, self.cfg.width_px)
                 bank_rng = np.random.default_rng(NOISE_SEED + light_index)
-                self._banks[light_index] = (bank_rng.standard_normal(shape, dtype=np.float32) * sigma).astype(np.int16)
+                noise = np.clip(np.rint(bank_rng.standard_normal(shape, dtype=np.float32) * sigma), -255, 255)
+                # saturating uint8 add of the positive part and subtract of the negative part = clip(x + noise)
+                self._banks[light_index] = (
+                    np.maximum(noise, 0).astype(np.uint8),
+                    np.maximum(-noise, 0).astype(np.uint8),
+                )
             self._noise = self._banks[light_index]
         else:
             self._noise = None
@@ -108,36 +116,31 @@ class Rasterizer:
         cfg = self.cfg
         res = cfg.m_per_px
         m = view_matrix(self.fr, x, y, yaw, res, self.col0, self.row0)
-        static = cv2.warpAffine(
-            self.static,
-            m,
-            (cfg.width_px, cfg.height_px),
-            flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
-            borderMode=cv2.BORDER_CONSTANT,
-            borderValue=0,
-        )
         out = np.empty((3, cfg.height_px, cfg.width_px), np.uint8)
-        out[0] = static[:, :, 0]
-        out[1] = static[:, :, 1]
+        size = (cfg.width_px, cfg.height_px)
+        flags = cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP
+        cv2.warpAffine(self.drivable, m, size, dst=out[0], flags=flags, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+        cv2.warpAffine(self.markings, m, size, dst=out[1], flags=flags, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
         out[2] = 0
         shift = 4
         sc = 1 << shift
         if len(route_pts) >= 2:
             px = to_view_px(route_pts, x, y, yaw, res, self.col0, self.row0)
             cv2.polylines(out[1], [np.round(px * sc).astype(np.int32)], False, 255, 1, cv2.LINE_8, shift)
-        for b in boxes:
-            corners = box_corners(b[0], b[1], b[2], b[3], b[4])
-            px = to_view_px(corners, x, y, yaw, res, self.col0, self.row0)
-            cv2.fillConvexPoly(out[2], np.round(px * sc).astype(np.int32), 255, cv2.LINE_8, shift)
-        if self._scale != 1.0 or self._noise is not None:
-            f = out.astype(np.int16)
-            if self._scale != 1.0:
-                f = (f * self._scale).astype(np.int16)
+        if len(boxes):
+            corners = boxes_corners(boxes).reshape(-1, 2)
+            px = np.round(to_view_px(corners, x, y, yaw, res, self.col0, self.row0) * sc).astype(np.int32)
+            for quad in px.reshape(-1, 4, 2):
+                cv2.fillConvexPoly(out[2], quad, 255, cv2.LINE_8, shift)
+        if self._lut is not None or self._noise is not None:
+            flat = out.reshape(-1, cfg.width_px)
+            if self._lut is not None:
+                cv2.LUT(flat, self._lut, dst=flat)
             if self._noise is not None:
                 g = rng if rng is not None else np.random.default_rng()
-                f += self._noise[int(g.integers(NOISE_BANK))]
-            np.clip(f, 0, 255, out=f)
-            out = f.astype(np.uint8)
+                k = int(g.integers(NOISE_BANK))
+                cv2.add(flat, self._noise[0][k], dst=flat)
+                cv2.subtract(flat, self._noise[1][k], dst=flat)
         return out
 
     # ----------------------------------------------------------------------------------------------------------

@@ -41,6 +41,11 @@ DRIVABLE_CLASSES = ("passenger", "custom1")
 """vClasses whose lanes count as drivable area; custom1 marks parking lanes."""
 PARKED_CAR_LENGTH_M = 4.3
 PARKED_CAR_WIDTH_M = 1.8
+TRAFFIC_POOL_SIZE = 256
+"""Number of distinct background-vehicle routes per scenario."""
+TRAFFIC_POOL_SEED = 7919
+PARKING_SLOT_M = 6.5
+"""Length of one parking slot along a parking lane (m)."""
 
 
 def resolve(scenario: str | Path) -> ScenarioSpec:
@@ -180,6 +185,9 @@ class Scenario:
         self._graph: dict[str, list[tuple[list[str], str, float]]] = {}
         self._lengths: dict[str, float] = {}
         self._lane_edge: dict[str, str] = {}
+        self._slots: FloatArray | None = None
+        self._pools: dict[tuple[float, int], list[tuple[list[str], str, float]]] = {}
+        self._lane_s: dict[str, np.ndarray] = {}
 
     # ----------------------------------------------------------------------------------------------------------
     # rasters
@@ -343,38 +351,58 @@ class Scenario:
                 edges.append(e)
         return edges
 
+    def traffic_pool(self, length_m: float, size: int = TRAFFIC_POOL_SIZE) -> list[tuple[list[str], str, float]]:
+        """A fixed pool of background routes (edge ids, first lane, its length), drawn once from TRAFFIC_POOL_SEED.
+
+        Episodes pick routes from the pool with their own generator, so a reset costs no route search; the pool is
+        the same in every process, which keeps episodes reproducible.
+        """
+        key = (length_m, size)
+        if key not in self._pools:
+            rng = np.random.default_rng(TRAFFIC_POOL_SEED)
+            self._pools[key] = [self.sample_traffic_route(rng, length_m) for _ in range(size)]
+        return self._pools[key]
+
     def lane_point(self, lane_id: str, pos_m: float) -> tuple[float, float]:
         """World position ``pos_m`` metres along a lane."""
         shape = self.lanes[lane_id].shape
-        seg = np.hypot(*np.diff(shape, axis=0).T)
-        s = np.concatenate([[0.0], np.cumsum(seg)])
+        s = self._lane_s.get(lane_id)
+        if s is None:
+            s = self._lane_s[lane_id] = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
         return float(np.interp(pos_m, s, shape[:, 0])), float(np.interp(pos_m, s, shape[:, 1]))
 
     # ----------------------------------------------------------------------------------------------------------
     # parked cars
 
+    def _parking_slots(self) -> FloatArray:
+        """All places a parked car can stand, (N, 3) = x, y, yaw (computed once)."""
+        if self._slots is None:
+            slots: list[list[float]] = []
+            for g in self.lanes.values():
+                if not g.parking or g.internal:
+                    continue
+                length = polyline_length(g.shape)
+                n = int((length - 16.0) // PARKING_SLOT_M)
+                if n < 1:
+                    continue
+                wps = resample_polyline(g.shape, 0.5)
+                for j in range(n):
+                    s = 8.0 + PARKING_SLOT_M * j + PARKING_SLOT_M / 2
+                    i = min(int(s / 0.5), len(wps) - 2)
+                    d = wps[i + 1] - wps[i]
+                    slots.append([wps[i][0], wps[i][1], math.atan2(d[1], d[0])])
+            self._slots = np.asarray(slots, dtype=np.float64).reshape(-1, 3)
+        return self._slots
+
     def sample_parked_cars(self, rng: np.random.Generator, density_per_100m: float) -> FloatArray:
-        """Boxes (N, 5) = (x, y, yaw, length, width) of parked cars on parking lanes."""
-        boxes = []
-        for g in self.lanes.values():
-            if not g.parking or g.internal:
-                continue
-            length = polyline_length(g.shape)
-            usable = length - 16.0
-            if usable < PARKED_CAR_LENGTH_M:
-                continue
-            n = rng.poisson(density_per_100m * usable / 100.0)
-            slots = int(usable // 6.5)
-            if n == 0 or slots == 0:
-                continue
-            chosen = np.sort(rng.choice(slots, size=min(n, slots), replace=False))
-            wps = resample_polyline(g.shape, 0.5)
-            for k in chosen:
-                s = 8.0 + 6.5 * k + PARKED_CAR_LENGTH_M / 2 + 1.0
-                i = min(int(s / 0.5), len(wps) - 2)
-                d = wps[i + 1] - wps[i]
-                boxes.append([wps[i][0], wps[i][1], math.atan2(d[1], d[0]), PARKED_CAR_LENGTH_M, PARKED_CAR_WIDTH_M])
-        return np.asarray(boxes, dtype=np.float64).reshape(-1, 5)
+        """Boxes (N, 5) = (x, y, yaw, length, width) of parked cars on parking lanes (one slot every 6.5 m)."""
+        slots = self._parking_slots()
+        if not len(slots):
+            return np.zeros((0, 5))
+        p = min(1.0, density_per_100m * PARKING_SLOT_M / 100.0)
+        taken = rng.random(len(slots)) < p
+        s = slots[taken]
+        return np.column_stack([s, np.full(len(s), PARKED_CAR_LENGTH_M), np.full(len(s), PARKED_CAR_WIDTH_M)])
 
 
 @lru_cache(maxsize=4)

@@ -25,6 +25,8 @@ from .geometry import FloatArray, sumo_angle_to_yaw
 EGO_ID = "ego"
 EGO_TYPE = "ego_t"
 BG_TYPE = "bg_t"
+EGO_SPEED_RESOLUTION_MPS = 0.05
+"""The ego's speed is passed on to SUMO (for followers' car-following) when it changed by more than this (m/s)."""
 BG_LENGTH_M = 4.5
 BG_WIDTH_M = 1.8
 
@@ -55,6 +57,8 @@ class SumoSim:
         self._sumo: Any = None
         self._running = False
         self._bg_ids: list[str] = []
+        self._routes: set[str] = set()
+        self._ego_speed = -1.0
         self._n_added = 0
         self._episode = 0
 
@@ -100,6 +104,7 @@ class SumoSim:
                 self._sumo.start([exe, *self._args(seed)])
                 self._running = True
                 _OWNER = self
+                self._routes = set()
                 self._define_types()
             else:
                 self._clear()
@@ -171,21 +176,27 @@ class SumoSim:
         )  # fmt: skip
         s.vehicle.setSpeedMode(EGO_ID, 0)
         s.vehicle.setLaneChangeMode(EGO_ID, 0)
+        self._ego_speed = -1.0
 
     def move_ego(self, x_front: float, y_front: float, sumo_angle_deg: float, speed: float) -> None:
         """Place the ego's front bumper at (x, y) with SUMO heading ``sumo_angle_deg`` (takes effect next step)."""
         s = self._sumo
         s.vehicle.moveToXY(EGO_ID, "", -1, x_front, y_front, sumo_angle_deg, 2)
-        s.vehicle.setSpeed(EGO_ID, speed)
+        if abs(speed - self._ego_speed) > EGO_SPEED_RESOLUTION_MPS:  # what followers see; changes slowly
+            s.vehicle.setSpeed(EGO_ID, speed)
+            self._ego_speed = speed
 
-    def add_background(self, edges: list[str], depart_pos_m: float, speed_factor: float) -> str:
-        """Insert one background vehicle on a random route; returns its id."""
+    def add_background(self, route_key: str, edges: list[str], depart_pos_m: float, speed_factor: float) -> str:
+        """Insert one background vehicle on route ``edges`` (registered once under ``route_key``); returns its id."""
         s = self._sumo
         vid = f"bg{self._episode}_{self._n_added}"
         self._n_added += 1
-        s.route.add(f"r_{vid}", edges)
+        rid = f"r_{route_key}"
+        if rid not in self._routes:
+            s.route.add(rid, edges)
+            self._routes.add(rid)
         s.vehicle.add(
-            vid, f"r_{vid}", typeID=BG_TYPE, depart="now", departLane="best",
+            vid, rid, typeID=BG_TYPE, depart="now", departLane="best",
             departPos=f"{depart_pos_m:.2f}", departSpeed="desired",
         )  # fmt: skip
         s.vehicle.setSpeedFactor(vid, speed_factor)

@@ -53,9 +53,9 @@ def test_spaces_and_info() -> None:
         obs, info = env.reset(seed=3)
         assert obs["image"].dtype == np.uint8 and obs["image"].shape == (12, 32, 64)
         assert obs["sensors"].shape == (6,) and obs["sensors"].dtype == np.float32
-        assert INFO_KEYS <= set(info)
+        assert set(info) >= INFO_KEYS
         obs, r, term, trunc, info = env.step(16)
-        assert INFO_KEYS <= set(info)
+        assert set(info) >= INFO_KEYS
         assert info["intervened"] is False and info["human_action"] == -1
         assert set(info["reward_parts"]) == {"r_pos", "r_sm", "r_cr"}
         assert sum(info["reward_parts"].values()) == pytest.approx(r)

@@ -57,5 +57,7 @@ def test_light_scales_intensity_and_adds_noise() -> None:
     ras.set_light(2, rng)
     night = ras.frame(x, y, yaw, wps[:200], np.zeros((0, 5)), rng)
     assert night.dtype == np.uint8
-    assert night[0].mean() < 0.6 * day[0].mean()
-    assert len(np.unique(night[0])) > 10  # sensor noise
+    road = day[0] == 255
+    assert road.sum() > 100
+    assert 0.35 * 255 < night[0][road].mean() < 0.55 * 255  # intensity 0.45 at night
+    assert len(np.unique(night[0][road])) > 10  # sensor noise

@@ -1,0 +1,74 @@
+"""Command lines: they work, and bad input gives one line, a non-zero exit and no damage to existing files."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.sumo
+
+
+def _run(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", *args], capture_output=True, text=True, cwd=cwd, timeout=300)
+
+
+def test_show_draws_a_network(tmp_path: Path) -> None:
+    out = tmp_path / "residential.png"
+    r = _run("sumo_scenarios", "show", "residential", "--out", str(out), "--routes", "2")
+    assert r.returncode == 0, r.stderr
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_drive_writes_a_video_or_strip(tmp_path: Path) -> None:
+    out = tmp_path / "drive.mp4"
+    r = _run("human_oracle.drive", "coastal", "--episodes", "1", "--out", str(out), "--preset", "tiny",
+             "--max-steps", "40")  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert "episode 1:" in r.stdout
+    written = out if out.exists() else out.with_suffix(".png")
+    assert written.stat().st_size > 1000
+    assert not list(tmp_path.glob(".*partial*"))
+
+
+def test_drive_png_strip(tmp_path: Path) -> None:
+    out = tmp_path / "drive.png"
+    r = _run("human_oracle.drive", "residential", "--episodes", "1", "--out", str(out), "--preset", "tiny",
+             "--max-steps", "30", "--strip-every", "10")  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert out.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (("sumo_scenarios", "show", "highway", "--out", "X"), "unknown scenario 'highway'; known scenarios"),
+        (("sumo_scenarios", "show", "missing/net.net.xml", "--out", "X"), "does not exist"),
+        (("sumo_scenarios", "show", "BROKEN", "--out", "X"), "not a valid SUMO network"),
+        (("human_oracle.drive", "highway", "--out", "X"), "unknown scenario"),
+        (("human_oracle.drive", "residential", "--episodes", "0", "--out", "X"), "--episodes"),
+    ],
+)
+def test_bad_input_is_one_line_and_leaves_files_alone(tmp_path: Path, args: tuple[str, ...], needle: str) -> None:
+    broken = tmp_path / "broken.net.xml"
+    broken.write_text("<net><edge")
+    existing = tmp_path / "X"
+    existing.write_text("keep me")
+    args = tuple(str(broken) if a == "BROKEN" else str(existing) if a == "X" else a for a in args)
+    r = _run(*args, cwd=tmp_path)
+    assert r.returncode == 2
+    lines = [ln for ln in r.stderr.strip().splitlines() if ln.strip()]
+    assert len(lines) == 1 and needle in lines[0], r.stderr
+    assert existing.read_text() == "keep me"
+
+
+def test_non_numeric_cli_value(tmp_path: Path) -> None:
+    r = _run("human_oracle.drive", "residential", "--episodes", "three", cwd=tmp_path)
+    assert r.returncode == 2 and "invalid int value" in r.stderr
+
+
+def test_build_check_reports_up_to_date() -> None:
+    r = _run("sumo_scenarios", "build", "--check")
+    assert r.returncode == 0 and "up to date" in r.stdout
