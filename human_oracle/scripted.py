@@ -29,6 +29,8 @@ from iddqn_sumo.dynamics import steer_deg_to_action
 
 OFFSETS_M = (0.0, 1.2, -1.2, 2.4, -2.4, 3.4, -3.4)
 SHIFT_TIME_S = 1.2
+RETURN_MARGIN_M = 1.0
+"""Extra predicted clearance needed before the driver steers back from an avoidance offset to the route (m)."""
 AIM_RATE_MPS = 3.0
 """Fastest sideways motion of the pure-pursuit aim point when the chosen offset changes (m/s)."""
 ROAD_MARGIN_M = 0.5
@@ -139,7 +141,9 @@ class ScriptedDriver:
         them, a clear one nearest the current offset (commit to a chosen side), else the one with most clearance."""
         obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
         obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
-        if not len(obstacles) or self._clearance(0.0, obstacles, path, speed) >= 0.0:
+        # hysteresis: back to the route only with room to spare, so the car does not cut back in front of an obstacle
+        need = 0.0 if self._offset == 0.0 else RETURN_MARGIN_M
+        if not len(obstacles) or self._clearance(0.0, obstacles, path, speed) >= need:
             return 0.0
         best, best_key = self._offset, None
         for off in OFFSETS_M:

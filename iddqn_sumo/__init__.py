@@ -18,7 +18,7 @@ def _register() -> None:
     specs = {
         "iddqn_sumo/Residential-v0": {"scenario": "residential"},
         "iddqn_sumo/Coastal-v0": {"scenario": "coastal"},
-        "iddqn_sumo/Custom-v0": {},
+        "iddqn_sumo/Custom-v0": {"scenario": None},
     }
     for env_id, kwargs in specs.items():
         if env_id not in gym.registry:

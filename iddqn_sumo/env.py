@@ -57,6 +57,10 @@ ROUTE_AHEAD_SPACING_M = 2.0
 MAX_OBSTACLES = 16
 """Rows of ``info['obstacles']`` (nearest first, zero-padded)."""
 OBSTACLE_RANGE_M = 120.0
+YIELD_HORIZON_S = 4.0
+"""Background vehicles give way to the ego when it is at most this far (in time) from a junction (s)."""
+YIELD_DISTANCE_M = 40.0
+"""Vehicles this close to the end of an edge into that junction are the ones that give way (m)."""
 CRASH_CHECK_RADIUS_M = 8.0
 """Only obstacles whose centre is this close to the ego's get the exact box-overlap test (m)."""
 KIND_VEHICLE, KIND_PARKED, KIND_ANIMAL = 1, 2, 3
@@ -81,7 +85,7 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
 
     def __init__(
         self,
-        scenario: str | Path = "residential",
+        scenario: str | Path | None = "residential",
         preset: str = "fast",
         config: EnvConfig | None = None,
         render_mode: str | None = None,
@@ -99,7 +103,9 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
             raise ConfigError(f"render_mode {render_mode!r} is not supported; use 'rgb_array' or None")
         self.cfg = cfg
         self.render_mode = render_mode
-        self.scenario: Scenario = load_scenario(Path(net_file) if net_file is not None else scenario)
+        if net_file is None and scenario is None:
+            raise ConfigError("iddqn_sumo/Custom-v0 needs net_file=PATH (the path of a SUMO .net.xml)")
+        self.scenario: Scenario = load_scenario(Path(net_file) if net_file is not None else scenario)  # type: ignore[arg-type]
         self.rasterizer = Rasterizer(self.scenario, cfg.obs, cfg.light)
         self.sim = SumoSim(self.scenario.spec.net_file, cfg.sim, cfg.ego)
         self.animals = Animals(cfg.animals, self.scenario.spec.animal_rate_per_min)
@@ -204,6 +210,7 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         self._place_ego()
         self.sim.step()
         self._bg = self.sim.background_states()
+        self._yield_to_ego()
         self._spawn_background(self._rng, initial=False)
         self.animals.step(dt, self._rng, self.route, self._route_index, WAYPOINT_SPACING_M)
         self._gather_obstacles()
@@ -288,6 +295,31 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
                     continue
                 self.sim.add_background(f"pool{k}", edges, pos, float(np.clip(rng.normal(1.0, 0.1), 0.8, 1.2)))
                 break
+
+    def _yield_to_ego(self) -> None:
+        """Make background vehicles about to enter the junction the ego is crossing wait for it.
+
+        The ego cannot brake, and SUMO's right-of-way does not protect a car placed with moveToXY, so a driver
+        that sees the ego coming gives way: vehicles within YIELD_DISTANCE_M of the end of an edge that leads
+        into the ego's next junction, other than the edge the ego itself comes from, are held while the ego is
+        at most YIELD_HORIZON_S from that junction and until it has left it.
+        """
+        assert self.ego is not None and self.route is not None
+        held: set[str] = set()
+        s_ego = self._route_index * WAYPOINT_SPACING_M
+        reach = max(self.ego.speed, 1.0) * YIELD_HORIZON_S
+        for node, s_in, s_out, own in self.route.junctions:
+            if s_out < s_ego - 2.0:
+                continue
+            if s_in > s_ego + reach:
+                break
+            for vid, road, pos in zip(self.sim.bg_on_net, self.sim.bg_roads, self.sim.bg_lane_pos, strict=True):
+                if not road or road.startswith(":") or road == own:
+                    continue
+                end_node, length = self.scenario.edge_end(road)
+                if end_node == node and length - pos < YIELD_DISTANCE_M:
+                    held.add(vid)
+        self.sim.hold(held)
 
     def _update_route_index(self) -> float:
         """Move the route index to the nearest waypoint near the previous one; returns the distance to it (m)."""

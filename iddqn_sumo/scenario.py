@@ -81,6 +81,9 @@ class Route:
     lanes: list[str]
     edges: list[str]
     waypoints: FloatArray
+    junctions: list[tuple[str, float, float, str]] = field(default_factory=list)
+    """Junctions the route crosses: (node id, arc length where it enters and where it leaves (m), the edge it comes
+    from)."""
     tangents: FloatArray = field(init=False)
     """Unit direction of travel at each waypoint."""
 
@@ -185,6 +188,7 @@ class Scenario:
         self._graph: dict[str, list[tuple[list[str], str, float]]] = {}
         self._lengths: dict[str, float] = {}
         self._lane_edge: dict[str, str] = {}
+        self._edge_end: dict[str, tuple[str, float]] = {}
         self._slots: FloatArray | None = None
         self._pools: dict[tuple[float, int], list[tuple[list[str], str, float]]] = {}
         self._lane_s: dict[str, np.ndarray] = {}
@@ -323,16 +327,44 @@ class Scenario:
 
     def _make_route(self, lanes: list[str]) -> Route:
         pieces = []
-        for lid in lanes:
+        junctions: list[tuple[str, float, float, str]] = []
+        s = 0.0
+        for k, lid in enumerate(lanes):
             shape = (
                 self.lanes[lid].shape
                 if lid in self.lanes
                 else np.asarray(self.net.getLane(lid).getShape(), dtype=np.float64)[:, :2]
             )
             pieces.append(shape)
+            length = polyline_length(shape)
+            internal = self._lane_edge_id(lid) == ""
+            before = self._lane_edge_id(lanes[k - 1]) if k > 0 else ""
+            if internal and before:
+                node = self.net.getLane(lanes[k - 1]).getEdge().getToNode().getID()
+                junctions.append((node, s, s + length, before))
+            elif internal and junctions and junctions[-1][2] == s:
+                node, s_in, _, before_edge = junctions[-1]
+                junctions[-1] = (node, s_in, s + length, before_edge)
+            s += length
         pts = np.concatenate(pieces)
         wps = resample_polyline(pts, WAYPOINT_SPACING_M)
-        return Route(lanes=lanes, edges=self._edges_of(lanes), waypoints=wps)
+        return Route(lanes=lanes, edges=self._edges_of(lanes), waypoints=wps, junctions=junctions)
+
+    def _lane_edge_id(self, lane_id: str) -> str:
+        """The normal edge of a lane, or '' for an internal (junction) lane."""
+        e = self._lane_edge.get(lane_id)
+        if e is None:
+            edge = self.net.getLane(lane_id).getEdge()
+            e = self._lane_edge[lane_id] = "" if edge.getFunction() == "internal" else edge.getID()
+        return e
+
+    def edge_end(self, edge_id: str) -> tuple[str, float]:
+        """(id of the node an edge ends at, length of its lanes in m), cached."""
+        v = self._edge_end.get(edge_id)
+        if v is None:
+            e = self.net.getEdge(edge_id)
+            v = self._edge_end[edge_id] = (e.getToNode().getID(), float(e.getLanes()[0].getLength()))
+        return v
 
     def sample_traffic_route(self, rng: np.random.Generator, length_m: float) -> tuple[list[str], str, float]:
         """A random route for a background vehicle: (edge ids, first lane id, length of the first lane in m)."""
@@ -343,10 +375,7 @@ class Scenario:
         """The normal edges a lane sequence passes, in order."""
         edges: list[str] = []
         for lid in lanes:
-            e = self._lane_edge.get(lid)
-            if e is None:
-                edge = self.net.getLane(lid).getEdge()
-                e = self._lane_edge[lid] = "" if edge.getFunction() == "internal" else edge.getID()
+            e = self._lane_edge_id(lid)
             if e and (not edges or edges[-1] != e):
                 edges.append(e)
         return edges

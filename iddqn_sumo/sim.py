@@ -59,6 +59,10 @@ class SumoSim:
         self._bg_ids: list[str] = []
         self._routes: set[str] = set()
         self._ego_speed = -1.0
+        self._held: set[str] = set()
+        self.bg_on_net: list[str] = []
+        self.bg_roads: list[str] = []
+        self.bg_lane_pos: list[float] = []
         self._n_added = 0
         self._episode = 0
 
@@ -114,6 +118,7 @@ class SumoSim:
             self.close()
             raise SimulationError(f"SUMO failed on {self.net_file}: {e}") from None
         self._bg_ids = []
+        self._held = set()
         self._episode += 1
         self._n_added = 0
 
@@ -166,10 +171,10 @@ class SumoSim:
         self._sumo.simulationStep()
 
     def add_ego(self, edges: list[str], lane_index: int, pos_m: float) -> None:
-        """Insert the ego on the first edge of its route (it is placed by :meth:`move_ego` before each step)."""
+        """Insert the ego on its route (it is placed by :meth:`move_ego` before each step)."""
         s = self._sumo
         rid = f"ego_r{self._episode}"
-        s.route.add(rid, edges[:1])
+        s.route.add(rid, edges)  # its whole route: SUMO then registers its junction approaches and foes yield
         s.vehicle.add(
             EGO_ID, rid, typeID=EGO_TYPE, depart="now", departLane=str(lane_index),
             departPos=f"{max(pos_m, 0.0):.2f}", departSpeed="0",
@@ -200,7 +205,8 @@ class SumoSim:
             departPos=f"{depart_pos_m:.2f}", departSpeed="desired",
         )  # fmt: skip
         s.vehicle.setSpeedFactor(vid, speed_factor)
-        s.vehicle.subscribe(vid, [s.constants.VAR_POSITION, s.constants.VAR_ANGLE, s.constants.VAR_SPEED])
+        c = s.constants
+        s.vehicle.subscribe(vid, [c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED, c.VAR_ROAD_ID, c.VAR_LANEPOSITION])
         self._bg_ids.append(vid)
         return vid
 
@@ -217,8 +223,12 @@ class SumoSim:
         s = self._sumo
         res = s.vehicle.getAllSubscriptionResults()
         pos_k, ang_k, spd_k = s.constants.VAR_POSITION, s.constants.VAR_ANGLE, s.constants.VAR_SPEED
+        road_k, lpos_k = s.constants.VAR_ROAD_ID, s.constants.VAR_LANEPOSITION
         alive = []
         rows = []
+        self.bg_on_net = []
+        self.bg_roads = []
+        self.bg_lane_pos = []
         pending: set[str] | None = None
         for vid in self._bg_ids:
             r = res.get(vid)
@@ -232,7 +242,11 @@ class SumoSim:
             alive.append(vid)
             x, y = r[pos_k]
             rows.append((x, y, sumo_angle_to_yaw(r[ang_k]), r[spd_k]))
+            self.bg_on_net.append(vid)
+            self.bg_roads.append(r[road_k])
+            self.bg_lane_pos.append(r[lpos_k])
         self._bg_ids = alive
+        self._held &= set(alive)
         if not rows:
             return np.zeros((0, 6))
         a = np.asarray(rows, dtype=np.float64)
@@ -240,6 +254,16 @@ class SumoSim:
         a[:, 0] -= half * np.cos(a[:, 2])
         a[:, 1] -= half * np.sin(a[:, 2])
         return np.concatenate([a, np.tile([BG_LENGTH_M, BG_WIDTH_M], (len(a), 1))], axis=1)
+
+    def hold(self, vids: set[str]) -> None:
+        """Make exactly ``vids`` wait (speed 0, braking within their limits); release the others held before."""
+        s = self._sumo
+        for vid in self._held - vids:
+            with contextlib.suppress(s.TraCIException):
+                s.vehicle.setSpeed(vid, -1.0)
+        for vid in vids - self._held:
+            s.vehicle.setSpeed(vid, 0.0)
+        self._held = set(vids)
 
     # state forking (for true counterfactual rollouts in later work)
     def save_state(self, path: Path) -> None:

@@ -44,6 +44,10 @@ def test_check_env_passes_for_a_custom_network(tmp_path: Path) -> None:
 
 def test_ids_are_registered() -> None:
     assert set(iddqn_sumo.ENV_IDS) <= set(gym.registry)
+    from iddqn_sumo.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="net_file"):
+        gym.make("iddqn_sumo/Custom-v0")
 
 
 def test_spaces_and_info() -> None:
