@@ -309,7 +309,7 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         s_ego = self._route_index * WAYPOINT_SPACING_M
         reach = max(self.ego.speed, 1.0) * YIELD_HORIZON_S
         for node, s_in, s_out, own in self.route.junctions:
-            if s_out < s_ego - 2.0:
+            if s_out < s_ego - 2.0 or not node:
                 continue
             if s_in > s_ego + reach:
                 break

@@ -82,8 +82,8 @@ class Route:
     edges: list[str]
     waypoints: FloatArray
     junctions: list[tuple[str, float, float, str]] = field(default_factory=list)
-    """Junctions the route crosses: (node id, arc length where it enters and where it leaves (m), the edge it comes
-    from)."""
+    """Junctions the route crosses: (node id, or '' where no other traffic can cross, arc length where it enters and
+    where it leaves (m), the edge it comes from)."""
     tangents: FloatArray = field(init=False)
     """Unit direction of travel at each waypoint."""
 
@@ -340,8 +340,10 @@ class Scenario:
             internal = self._lane_edge_id(lid) == ""
             before = self._lane_edge_id(lanes[k - 1]) if k > 0 else ""
             if internal and before:
-                node = self.net.getLane(lanes[k - 1]).getEdge().getToNode().getID()
-                junctions.append((node, s, s + length, before))
+                node = self.net.getLane(lanes[k - 1]).getEdge().getToNode()
+                # a node with only two ways in (a bend of a two-way road) has no crossing traffic
+                crossing = len(node.getIncoming()) > 2
+                junctions.append((node.getID() if crossing else "", s, s + length, before))
             elif internal and junctions and junctions[-1][2] == s:
                 node, s_in, _, before_edge = junctions[-1]
                 junctions[-1] = (node, s_in, s + length, before_edge)
