@@ -106,6 +106,32 @@ def test_same_seed_same_actions_same_everything() -> None:
     assert a[0] != c[0]
 
 
+_CHILD = """
+import hashlib, sys
+import numpy as np
+from iddqn_sumo.env import DrivingEnv
+env = DrivingEnv("coastal", preset="tiny")
+h = hashlib.sha256()
+obs, info = env.reset(seed=21)
+for a in [16, 17, 18, 17, 16, 15, 14, 15, 16] * 20:
+    obs, r, term, trunc, info = env.step(a)
+    h.update(obs["image"].tobytes()); h.update(np.float64(r).tobytes())
+    if term or trunc:
+        break
+env.close()
+print(h.hexdigest())
+"""
+
+
+def test_same_episode_in_another_process() -> None:
+    """libsumo is deterministic across processes too (parallel evaluation relies on it)."""
+    import subprocess
+    import sys
+
+    runs = [subprocess.run([sys.executable, "-c", _CHILD], capture_output=True, text=True, check=True) for _ in "ab"]
+    assert runs[0].stdout == runs[1].stdout and len(runs[0].stdout.strip()) == 64
+
+
 def test_reset_with_a_seed_does_not_depend_on_history() -> None:
     env = DrivingEnv("residential", preset="tiny")
     try:
@@ -197,3 +223,13 @@ def test_async_vector_env_one_sumo_per_subprocess() -> None:
         assert r.shape == (2,) and info["route_ahead"].shape == (2, 20, 2)
     finally:
         envs.close()
+
+
+def test_gui_option_runs_sumo_gui_through_traci() -> None:
+    """sumo-gui needs a display, so only the choice of backend and binary is checked here."""
+    from iddqn_sumo.sim import _backend
+
+    assert _backend(True).__name__ == "traci" and _backend(False).__name__ == "libsumo"
+    env = DrivingEnv("residential", preset="tiny", gui=True)
+    assert env.cfg.sim.gui is True
+    env.close()
