@@ -21,6 +21,7 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--episodes", type=int, default=3, help="episodes to drive (default 3)")
     p.add_argument("--out", type=Path, default=Path("drive.mp4"), help="video (.mp4) or strip (.png) to write")
     p.add_argument("--preset", default="fast", choices=("paper", "fast", "tiny"), help="env preset")
+    p.add_argument("--config", type=Path, default=None, help="env config TOML (overrides --preset)")
     p.add_argument("--seed", type=int, default=0, help="seed of the first episode")
     p.add_argument("--skill", type=float, default=1.0, help="driver skill in [0, 1] (1 = best)")
     p.add_argument("--max-steps", type=int, default=None, help="truncate episodes after this many steps")
@@ -45,12 +46,12 @@ def drive(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from human_oracle.scripted import DriverConfig, ScriptedDriver
-    from iddqn_sumo.config import EnvConfig
+    from iddqn_sumo.config import EnvConfig, load_toml
     from iddqn_sumo.env import DrivingEnv
 
     if args.episodes < 1:
         raise ValueError(f"--episodes must be >= 1, got {args.episodes}")
-    cfg = EnvConfig.preset(args.preset)
+    cfg = load_toml(EnvConfig, args.config) if args.config is not None else EnvConfig.preset(args.preset)
     if args.max_steps is not None:
         cfg = replace(cfg, max_episode_steps=args.max_steps)
     env = DrivingEnv(args.scenario, config=cfg, render_mode="rgb_array")

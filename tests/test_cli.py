@@ -49,14 +49,18 @@ def test_drive_png_strip(tmp_path: Path) -> None:
         (("sumo_scenarios", "show", "BROKEN", "--out", "X"), "not a valid SUMO network"),
         (("human_oracle.drive", "highway", "--out", "X"), "unknown scenario"),
         (("human_oracle.drive", "residential", "--episodes", "0", "--out", "X"), "--episodes"),
+        (("human_oracle.drive", "residential", "--config", "BADTOML", "--out", "X"), "unknown config key"),
     ],
 )
 def test_bad_input_is_one_line_and_leaves_files_alone(tmp_path: Path, args: tuple[str, ...], needle: str) -> None:
     broken = tmp_path / "broken.net.xml"
     broken.write_text("<net><edge")
+    bad_toml = tmp_path / "bad.toml"
+    bad_toml.write_text("[ego]\nwheels = 4\n")
     existing = tmp_path / "X"
     existing.write_text("keep me")
-    args = tuple(str(broken) if a == "BROKEN" else str(existing) if a == "X" else a for a in args)
+    names = {"BROKEN": str(broken), "X": str(existing), "BADTOML": str(bad_toml)}
+    args = tuple(names.get(a, a) for a in args)
     r = _run(*args, cwd=tmp_path)
     assert r.returncode == 2
     lines = [ln for ln in r.stderr.strip().splitlines() if ln.strip()]

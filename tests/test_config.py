@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from iddqn_sumo.config import EgoConfig, EnvConfig, ObsConfig, load_toml, merge, save_toml, to_dict
+from iddqn_sumo.config import EgoConfig, EnvConfig, load_toml, merge, save_toml
 from iddqn_sumo.errors import ConfigError
 
 
@@ -92,14 +92,18 @@ def test_configs_are_frozen() -> None:
 
 
 def test_every_field_is_documented() -> None:
-    """Each dataclass field carries a docstring with its unit (checked on the source)."""
+    """Each dataclass field of every config carries a docstring (checked on the source)."""
+    import dataclasses
     import inspect
 
+    import human_oracle.scripted as scripted
     import iddqn_sumo.config as c
 
-    src = inspect.getsource(c)
-    for cls in (EgoConfig, ObsConfig, EnvConfig):
-        for name in to_dict(cls()):
-            assert f"    {name}:" in src
-            after = src.split(f"    {name}:", 1)[1].splitlines()[1].strip()
-            assert after.startswith('"""'), f"{cls.__name__}.{name} has no docstring"
+    for module in (c, scripted):
+        classes = [v for v in vars(module).values() if dataclasses.is_dataclass(v) and v.__module__ == module.__name__]
+        assert classes
+        for cls in classes:
+            body = inspect.getsource(cls)
+            for f in dataclasses.fields(cls):
+                after = body.split(f"    {f.name}:", 1)[1].splitlines()[1].strip()
+                assert after.startswith('"""'), f"{cls.__name__}.{f.name} has no docstring"
