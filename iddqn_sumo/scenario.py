@@ -88,8 +88,17 @@ class Route:
     """Unit direction of travel at each waypoint."""
 
     def __post_init__(self) -> None:
-        t = np.gradient(self.waypoints, axis=0)
-        self.tangents = t / np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-12)
+        w = self.waypoints
+        t = np.empty_like(w)
+        if len(w) >= 3:
+            t[1:-1] = w[2:] - w[:-2]
+        if len(w) >= 2:
+            t[0] = w[1] - w[0]
+            t[-1] = w[-1] - w[-2]
+        else:
+            t[:] = (1.0, 0.0)
+        n = np.hypot(t[:, 0], t[:, 1])
+        self.tangents = t / np.maximum(n, 1e-12)[:, None]
 
     @property
     def length_m(self) -> float:
@@ -336,7 +345,7 @@ class Scenario:
                 else np.asarray(self.net.getLane(lid).getShape(), dtype=np.float64)[:, :2]
             )
             pieces.append(shape)
-            length = polyline_length(shape)
+            length = self._lane_length(lid)
             internal = self._lane_edge_id(lid) == ""
             before = self._lane_edge_id(lanes[k - 1]) if k > 0 else ""
             if internal and before:
