@@ -15,6 +15,7 @@ scales the intensity and adds Gaussian sensor noise (from a bank drawn at reset,
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import cv2
 import numpy as np
@@ -28,6 +29,35 @@ NOISE_BANK = 8
 NOISE_SEED = 20250101
 """The noise bank is drawn once per env from this fixed seed; each step picks a bank entry with the episode's
 generator, so the noise is reproducible and costs no fresh normals."""
+
+
+@lru_cache(maxsize=16)
+def _noise_bank(light_index: int, height: int, width: int, sigma: float) -> tuple[np.ndarray, np.ndarray]:
+    """Positive and negative parts (uint8) of the fixed noise bank of one light level."""
+    shape = (NOISE_BANK, 3 * height, width)
+    noise = np.rint(np.random.default_rng(NOISE_SEED + light_index).standard_normal(shape, dtype=np.float32) * sigma)
+    noise = np.clip(noise, -255, 255)
+    # saturating uint8 add of the positive part and subtract of the negative part = clip(x + noise)
+    return np.maximum(noise, 0).astype(np.uint8), np.maximum(-noise, 0).astype(np.uint8)
+
+
+def apply_light(frame: np.ndarray, light_index: int, noise_index: int, cfg: LightConfig) -> np.ndarray:
+    """The observed frame (3, H, W) of a clean frame under a light level and noise-bank entry (a new array).
+
+    The env draws ``noise_index`` per step; with it, a stored clean frame gives back exactly what the agent saw.
+    """
+    out = np.array(frame, dtype=np.uint8, copy=True)
+    _, h, w = out.shape
+    flat = out.reshape(-1, w)
+    scale = float(cfg.intensity[light_index])
+    if scale != 1.0:
+        cv2.LUT(flat, (np.arange(256) * scale).astype(np.uint8), dst=flat)
+    sigma = float(cfg.noise_std[light_index])
+    if sigma > 0 and noise_index >= 0:
+        pos, neg = _noise_bank(light_index, h, w, sigma)
+        cv2.add(flat, pos[noise_index], dst=flat)
+        cv2.subtract(flat, neg[noise_index], dst=flat)
+    return out
 
 
 def view_matrix(fr: MapFrame, x: float, y: float, yaw: float, res: float, col0: float, row0: float) -> np.ndarray:
@@ -74,30 +104,20 @@ class Rasterizer:
         # how far from the ego anything can still be visible (m)
         self.view_radius_m = math.hypot(max(cfg.ego_row, h - cfg.ego_row), w / 2) * cfg.m_per_px + 6.0
         self.light = "day"
-        self._noise: tuple[np.ndarray, np.ndarray] | None = None
-        self._banks: dict[int, tuple[np.ndarray, np.ndarray]] = {}
-        self._lut: np.ndarray | None = None
+        self.light_index = 0
         self._scale = 1.0
+        self._sigma = 0.0
+        self.last_clean = np.zeros((3, cfg.height_px, cfg.width_px), np.uint8)
+        """The newest frame before light and noise (what the evaluative store keeps; see :func:`apply_light`)."""
+        self.last_noise_index = -1
+        """Noise-bank entry of the newest frame (-1 = none)."""
 
-    def set_light(self, light_index: int, rng: np.random.Generator) -> None:
+    def set_light(self, light_index: int, rng: np.random.Generator | None = None) -> None:
         """Choose the episode's light (``rng`` is unused: the noise bank is fixed, see NOISE_SEED)."""
+        self.light_index = light_index
         self.light = LIGHTS[light_index]
         self._scale = float(self.light_cfg.intensity[light_index])
-        self._lut = None if self._scale == 1.0 else (np.arange(256) * self._scale).astype(np.uint8)
-        sigma = float(self.light_cfg.noise_std[light_index])
-        if sigma > 0:
-            if light_index not in self._banks:
-                shape = (NOISE_BANK, 3 * self.cfg.height_px, self.cfg.width_px)
-                bank_rng = np.random.default_rng(NOISE_SEED + light_index)
-                noise = np.clip(np.rint(bank_rng.standard_normal(shape, dtype=np.float32) * sigma), -255, 255)
-                # saturating uint8 add of the positive part and subtract of the negative part = clip(x + noise)
-                self._banks[light_index] = (
-                    np.maximum(noise, 0).astype(np.uint8),
-                    np.maximum(-noise, 0).astype(np.uint8),
-                )
-            self._noise = self._banks[light_index]
-        else:
-            self._noise = None
+        self._sigma = float(self.light_cfg.noise_std[light_index])
 
     def frame(
         self,
@@ -132,15 +152,13 @@ class Rasterizer:
             px = np.round(to_view_px(corners, x, y, yaw, res, self.col0, self.row0) * sc).astype(np.int32)
             for quad in px.reshape(-1, 4, 2):
                 cv2.fillConvexPoly(out[2], quad, 255, cv2.LINE_8, shift)
-        if self._lut is not None or self._noise is not None:
-            flat = out.reshape(-1, cfg.width_px)
-            if self._lut is not None:
-                cv2.LUT(flat, self._lut, dst=flat)
-            if self._noise is not None:
+        self.last_clean = out
+        self.last_noise_index = -1
+        if self._scale != 1.0 or self._sigma > 0:
+            if self._sigma > 0:
                 g = rng if rng is not None else np.random.default_rng()
-                k = int(g.integers(NOISE_BANK))
-                cv2.add(flat, self._noise[0][k], dst=flat)
-                cv2.subtract(flat, self._noise[1][k], dst=flat)
+                self.last_noise_index = int(g.integers(NOISE_BANK))
+            out = apply_light(out, self.light_index, self.last_noise_index, self.light_cfg)
         return out
 
     # ----------------------------------------------------------------------------------------------------------

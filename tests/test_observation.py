@@ -61,3 +61,16 @@ def test_light_scales_intensity_and_adds_noise() -> None:
     assert road.sum() > 100
     assert 0.35 * 255 < night[0][road].mean() < 0.55 * 255  # intensity 0.45 at night
     assert len(np.unique(night[0][road])) > 10  # sensor noise
+
+
+def test_a_clean_frame_and_its_noise_index_give_back_the_observed_frame() -> None:
+    from iddqn_sumo.observation import apply_light
+
+    ras, (x, y), yaw, wps = _ego_on_route()
+    rng = np.random.default_rng(4)
+    for light in (0, 1, 2):
+        ras.set_light(light, rng)
+        seen = ras.frame(x, y, yaw, wps[:200], np.zeros((0, 5)), rng)
+        again = apply_light(ras.last_clean, light, ras.last_noise_index, ras.light_cfg)
+        assert np.array_equal(seen, again)
+        assert (ras.last_noise_index >= 0) == (light > 0)

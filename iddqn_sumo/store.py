@@ -1,0 +1,188 @@
+"""The evaluative store D_store: every transition of a run, on disk, in compressed chunks, readable without training.
+
+Layout: ``RUN/store/chunk_000000.npz, chunk_000001.npz, ...``, each written whole to a temporary file and renamed,
+so a killed run leaves only complete chunks and loses at most the records not yet flushed. Chunks load with
+``np.load(allow_pickle=False)``.
+
+A chunk holds, per transition (arrays of length N): ``episode``, ``step`` (1 for the first action of an episode),
+``env_step`` (the run's env-step counter after the action), ``a_agent``, ``a_human`` (-1 without intervention),
+``intervened``, ``reward`` and its parts ``r_pos``, ``r_sm``, ``r_cr``, ``crashed``, ``terminated``, ``truncated``,
+``light`` (0 day, 1 dusk, 2 night), ``noise_index`` and ``sensors`` of s', and ``frame``: the newest frame of s'
+**before** light and noise (a semantic raster compresses ~50x; the noisy one barely at all). The observed frame is
+``observation.apply_light(frame, light, noise_index, light_cfg)``. Per episode started in the chunk (arrays of length
+M): ``reset_episode``, ``reset_frame``, ``reset_noise_index``, ``reset_sensors``, ``reset_light`` - the first
+observation. Stacks of 4 frames are rebuilt from these like the replay buffer does.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+import zipfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .errors import IddqnSumoError
+
+CHUNK_RE = re.compile(r"^chunk_(\d{6})\.npz$")
+STEP_FIELDS: dict[str, Any] = {
+    "episode": np.int64,
+    "step": np.int32,
+    "env_step": np.int64,
+    "a_agent": np.int16,
+    "a_human": np.int16,
+    "intervened": np.bool_,
+    "reward": np.float32,
+    "r_pos": np.float32,
+    "r_sm": np.float32,
+    "r_cr": np.float32,
+    "crashed": np.bool_,
+    "terminated": np.bool_,
+    "truncated": np.bool_,
+    "light": np.int8,
+    "noise_index": np.int8,
+}
+RESET_FIELDS = ("reset_episode", "reset_frame", "reset_noise_index", "reset_sensors", "reset_light")
+
+
+class StoreError(IddqnSumoError):
+    """A store chunk is missing, corrupted or inconsistent."""
+
+
+def _atomic_savez(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            np.savez_compressed(fh, **arrays)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def chunk_paths(directory: str | Path) -> list[Path]:
+    """The store's chunk files in order."""
+    d = Path(directory)
+    if not d.is_dir():
+        return []
+    return sorted(p for p in d.iterdir() if CHUNK_RE.match(p.name))
+
+
+def load_chunk(path: Path) -> dict[str, np.ndarray]:
+    """One chunk's arrays; a truncated or corrupted file raises StoreError naming it."""
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            data = {k: z[k] for k in z.files}
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as e:
+        raise StoreError(
+            f"store chunk {path} is corrupted ({type(e).__name__}); delete it (its transitions are lost) and resume"
+        ) from None
+    missing = [k for k in (*STEP_FIELDS, "frame", "sensors", *RESET_FIELDS) if k not in data]
+    if missing:
+        raise StoreError(f"store chunk {path} lacks {', '.join(missing)}; it was not written by this toolkit")
+    return data
+
+
+def _count(path: Path) -> int:
+    """Records in a chunk, reading only its env_step array."""
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return len(z["env_step"])
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, EOFError) as e:
+        raise StoreError(
+            f"store chunk {path} is corrupted ({type(e).__name__}); delete it (its transitions are lost) and resume"
+        ) from None
+
+
+def read_store(directory: str | Path) -> dict[str, np.ndarray]:
+    """All chunks of a store concatenated (per-step arrays and per-episode reset arrays)."""
+    chunks = [load_chunk(p) for p in chunk_paths(directory)]
+    if not chunks:
+        raise StoreError(f"no store chunks in {directory}; is this a run folder's store/?")
+    return {k: np.concatenate([c[k] for c in chunks]) for k in chunks[0]}
+
+
+class StoreWriter:
+    """Appends transitions to a store folder; ``flush`` writes the pending records as one new chunk."""
+
+    def __init__(self, directory: str | Path, frame_shape: tuple[int, int, int], chunk_size: int = 1000) -> None:
+        self.dir = Path(directory)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.frame_shape = frame_shape
+        self.chunk_size = chunk_size
+        existing = chunk_paths(self.dir)
+        self.next_chunk = int(CHUNK_RE.match(existing[-1].name).group(1)) + 1 if existing else 0  # type: ignore[union-attr]
+        self._steps: list[dict[str, Any]] = []
+        self._resets: list[dict[str, Any]] = []
+        self.records_written = sum(_count(p) for p in existing)
+
+    def start_episode(self, episode: int, frame: np.ndarray, noise_index: int, sensors: np.ndarray, light: int) -> None:
+        self._resets.append(
+            {"reset_episode": episode, "reset_frame": np.array(frame, np.uint8), "reset_noise_index": noise_index,
+             "reset_sensors": np.asarray(sensors, np.float32), "reset_light": light}
+        )  # fmt: skip
+
+    def add(self, frame: np.ndarray, sensors: np.ndarray, **fields: Any) -> None:
+        """One transition: the clean newest frame and sensors of s', and every field of STEP_FIELDS."""
+        missing = set(STEP_FIELDS) - set(fields)
+        if missing:
+            raise ValueError(f"store record lacks {sorted(missing)}")
+        self._steps.append({"frame": np.array(frame, np.uint8), "sensors": np.asarray(sensors, np.float32), **fields})
+        if len(self._steps) >= self.chunk_size:
+            self.flush()
+
+    def flush(self) -> None:
+        """Write the pending records (if any) as the next chunk."""
+        if not self._steps and not self._resets:
+            return
+        c, h, w = self.frame_shape
+        arrays: dict[str, np.ndarray] = {
+            k: np.array([r[k] for r in self._steps], dtype=t) for k, t in STEP_FIELDS.items()
+        }
+        arrays["frame"] = (
+            np.stack([r["frame"] for r in self._steps]) if self._steps else np.zeros((0, c, h, w), np.uint8)
+        )
+        arrays["sensors"] = (
+            np.stack([r["sensors"] for r in self._steps]) if self._steps else np.zeros((0, 6), np.float32)
+        )
+        arrays["reset_episode"] = np.array([r["reset_episode"] for r in self._resets], np.int64)
+        arrays["reset_frame"] = (
+            np.stack([r["reset_frame"] for r in self._resets]) if self._resets else np.zeros((0, c, h, w), np.uint8)
+        )
+        arrays["reset_noise_index"] = np.array([r["reset_noise_index"] for r in self._resets], np.int8)
+        arrays["reset_sensors"] = (
+            np.stack([r["reset_sensors"] for r in self._resets]) if self._resets else np.zeros((0, 6), np.float32)
+        )
+        arrays["reset_light"] = np.array([r["reset_light"] for r in self._resets], np.int8)
+        _atomic_savez(self.dir / f"chunk_{self.next_chunk:06d}.npz", arrays)
+        self.next_chunk += 1
+        self.records_written += len(self._steps)
+        self._steps, self._resets = [], []
+
+    def close(self) -> None:
+        self.flush()
+
+
+def truncate_after(directory: str | Path, env_step: int) -> int:
+    """Drop every record with ``env_step`` above the given one (e.g. written after the checkpoint a run resumes
+    from), rewriting the affected chunks atomically; returns the number of records dropped."""
+    dropped = 0
+    for path in chunk_paths(directory):
+        data = load_chunk(path)
+        keep = data["env_step"] <= env_step
+        if keep.all():
+            continue
+        dropped += int((~keep).sum())
+        if not keep.any():
+            path.unlink()
+            continue
+        last_episode = int(data["episode"][keep].max())
+        rkeep = data["reset_episode"] <= last_episode
+        out = {k: (v[keep] if k in STEP_FIELDS or k in ("frame", "sensors") else v[rkeep]) for k, v in data.items()}
+        _atomic_savez(path, out)
+    return dropped
