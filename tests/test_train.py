@@ -1,0 +1,125 @@
+"""End to end: train on the tiny preset, resume, evaluate; determinism; bad input; a learning check that can fail."""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from iddqn_sumo.errors import ConfigError
+from iddqn_sumo.store import read_store
+from iddqn_sumo.train import TrainConfig, Trainer, load_checkpoint, main
+
+pytestmark = pytest.mark.sumo
+
+
+def _train(tmp: Path, *extra: str) -> Path:
+    assert main(["residential", "--preset", "tiny", "--out", str(tmp), "--no-progress", *extra]) == 0
+    runs = sorted(tmp.iterdir())
+    return runs[-1]
+
+
+def _episodes(run: Path) -> list[dict[str, str]]:
+    with (run / "metrics" / "episodes.csv").open() as fh:
+        return list(csv.DictReader(fh))
+
+
+def test_train_resume_evaluate(tmp_path: Path) -> None:
+    run = _train(tmp_path, "--steps", "400", "--h-freq", "200", "--h-steps", "50")
+    assert run.name.startswith("residential__iddqn__0__")
+    assert {p.name for p in run.iterdir()} >= {"config.toml", "metrics", "checkpoints", "store"}
+    state = load_checkpoint(run / "checkpoints" / "latest.pt")
+    assert state["step"] == 400 and state["interventions_used"] == 2
+    assert main(["--resume", str(run), "--steps", "700", "--no-progress"]) == 0
+    data = read_store(run / "store")
+    # exactly one record per env step, none lost or duplicated across the resume
+    assert data["env_step"].tolist() == list(range(1, 701))
+    assert (np.diff(data["episode"]) >= 0).all()
+    assert data["intervened"][:50].all() and not data["intervened"][50:200].any()
+    assert (data["a_human"][~data["intervened"]] == -1).all()
+    rows = _episodes(run)
+    assert all(int(r["env_step"]) <= 700 for r in rows)
+    r = subprocess.run(
+        [sys.executable, "-m", "iddqn_sumo.evaluate", "coastal", "--run", str(run), "--episodes", "2",
+         "--workers", "2"], capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    with (run / "eval" / "coastal" / "episodes.csv").open() as fh:
+        assert len(list(csv.DictReader(fh))) == 2
+    assert "return_mean" in (run / "eval" / "coastal" / "summary.json").read_text()
+
+
+def test_same_seed_same_metrics(tmp_path: Path) -> None:
+    a = _train(tmp_path / "a", "--steps", "600", "--h-freq", "300", "--h-steps", "40")
+    b = _train(tmp_path / "b", "--steps", "600", "--h-freq", "300", "--h-steps", "40")
+    assert (a / "metrics" / "episodes.csv").read_text() == (b / "metrics" / "episodes.csv").read_text()
+    assert len(_episodes(a)) > 3
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["highway", "--preset", "tiny"], "unknown scenario"),
+        (["residential", "--lambda-h", "1.5"], "outside [0, 1]"),
+        (["residential", "--lambda-h", "lots"], "--lambda-h"),
+        (["residential", "--resume", "/nonexistent/run"], "not a run folder"),
+    ],
+)
+def test_bad_input(tmp_path: Path, args: list[str], needle: str, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main([*args, "--out", str(tmp_path / "runs"), "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and needle in err[0]
+    assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())
+
+
+def test_truncated_checkpoint_and_foreign_preset(tmp_path: Path) -> None:
+    run = _train(tmp_path, "--steps", "150", "--h-steps", "0")
+    ckpt = run / "checkpoints" / "latest.pt"
+    good = ckpt.read_bytes()
+    ckpt.write_bytes(good[: len(good) // 2])
+    with pytest.raises(ConfigError, match="truncated or corrupted"):
+        load_checkpoint(ckpt)
+    ckpt.write_bytes(good)
+    fast = TrainConfig.preset("fast")
+    with pytest.raises(ConfigError, match="does not fit this config"):
+        Trainer(fast, run, resume=True)
+
+
+def _greedy_return(cfg: TrainConfig, state: dict | None, seeds: range) -> float:
+    from iddqn_sumo.agents.iddqn import IDDQNAgent
+    from iddqn_sumo.env import DrivingEnv
+
+    torch.manual_seed(123)
+    agent = IDDQNAgent(cfg.env.obs.shape, 6, 33, cfg.learner)
+    if state is not None:
+        agent.load_state_dict(state["agent"])
+    env = DrivingEnv(cfg.scenario, config=cfg.env)
+    total = []
+    try:
+        for s in seeds:
+            obs, _ = env.reset(seed=s)
+            ret = 0.0
+            while True:
+                obs, r, term, trunc, _ = env.step(agent.greedy(obs))
+                ret += r
+                if term or trunc:
+                    break
+            total.append(ret)
+    finally:
+        env.close()
+    return float(np.mean(total))
+
+
+def test_learning_check_iddqn_beats_the_untrained_policy(tmp_path: Path) -> None:
+    """Tiny preset, 4,000 steps with the scripted human driving 300 of every 1,000: the greedy policy must get a
+    clearly higher mean return than the untrained network on held-out seeds. This can fail."""
+    run = _train(tmp_path, "--steps", "4000", "--h-freq", "1000", "--h-steps", "300")
+    cfg = TrainConfig.preset("tiny")
+    trained = _greedy_return(cfg, load_checkpoint(run / "checkpoints" / "latest.pt"), range(500, 506))
+    untrained = _greedy_return(cfg, None, range(500, 506))
+    assert trained > untrained + 100 and trained > 2 * untrained, (trained, untrained)
