@@ -10,7 +10,8 @@ Algorithm 1 of the paper, environment side, one env step at a time:
 
 Each run writes ``runs/{scenario}__{method}__{seed}__{stamp}/`` with ``config.toml`` (the resolved config),
 ``metrics/episodes.csv`` (deterministic: same seed and config, same file), ``metrics/timing.csv`` (wall clock),
-``checkpoints/`` (``latest.pt`` and periodic ``step_XXXXXXXX.pt``, loaded with ``weights_only=True``) and
+``checkpoints/`` (``latest.pt`` and periodic ``step_XXXXXXXX.pt``, loaded with ``weights_only=True``),
+``tb/`` (TensorBoard events: episode return, length, success, crashes, human steps, epsilon, lambda_h, loss) and
 ``store/`` (D_store). Ctrl-C writes a checkpoint and exits; ``--resume RUN_DIR`` continues from ``latest.pt``,
 dropping store records newer than it and refilling the replay from the store, so no transition is lost or
 duplicated.
@@ -53,6 +54,8 @@ EPISODE_FIELDS = (
     "human_steps", "interventions_used", "epsilon", "lambda_h", "mean_loss", "light",
 )  # fmt: skip
 TIMING_FIELDS = ("episode", "env_step", "wall_s")
+TB_LOSS_EVERY = 50
+"""Updates between two loss points in TensorBoard."""
 
 
 @dataclass(frozen=True)
@@ -312,6 +315,9 @@ class Trainer:
             mininterval=1.0, dynamic_ncols=True,
         )  # fmt: skip
         previous = signal.signal(signal.SIGINT, self._on_sigint)
+        from torch.utils.tensorboard import SummaryWriter
+
+        tb = SummaryWriter(str(self.dir / "tb"), purge_step=self.step if self.step > 0 else None)
         t0 = time.perf_counter()
         try:
             obs, info = self._start_episode()
@@ -352,6 +358,8 @@ class Trainer:
                     loss, prio = self.agent.update(batch, lam)
                     self.replay.update_priorities(batch["index"], prio)
                     losses.append(loss)
+                    if self.agent.updates % TB_LOSS_EVERY == 0:
+                        tb.add_scalar("train/loss", loss, self.step)
                 obs = next_obs
                 if terminated or truncated:
                     _csv_append(
@@ -367,6 +375,13 @@ class Trainer:
                         self.dir / "metrics" / "timing.csv", TIMING_FIELDS,
                         {"episode": self.episode, "env_step": self.step, "wall_s": f"{time.perf_counter() - t0:.3f}"},
                     )  # fmt: skip
+                    for key, value in (
+                        ("episode/return", ep_return), ("episode/length", ep_len),
+                        ("episode/success", int(info["success"])), ("episode/crashed", int(info["crashed"])),
+                        ("episode/human_steps", ep_human), ("schedule/epsilon", eps), ("schedule/lambda_h", lam),
+                        ("schedule/interventions_used", self.interventions_used),
+                    ):  # fmt: skip
+                        tb.add_scalar(key, value, self.step)
                     bar.set_postfix(
                         ret=f"{ep_return:.0f}", eps=f"{eps:.2f}", lam=f"{lam:.2f}",
                         interventions=f"{self.interventions_used}/{cfg.interventions.h_limit}",
@@ -380,6 +395,7 @@ class Trainer:
             self.checkpoint()
         finally:
             signal.signal(signal.SIGINT, previous)
+            tb.close()
             bar.close()
             self.store.close()
             self.env.close()

@@ -32,7 +32,12 @@ def _episodes(run: Path) -> list[dict[str, str]]:
 def test_train_resume_evaluate(tmp_path: Path) -> None:
     run = _train(tmp_path, "--steps", "400", "--h-freq", "200", "--h-steps", "50")
     assert run.name.startswith("residential__iddqn__0__")
-    assert {p.name for p in run.iterdir()} >= {"config.toml", "metrics", "checkpoints", "store"}
+    assert {p.name for p in run.iterdir()} >= {"config.toml", "metrics", "checkpoints", "store", "tb"}
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    events = EventAccumulator(str(run / "tb"))
+    events.Reload()
+    assert {"episode/return", "schedule/lambda_h", "train/loss"} <= set(events.Tags()["scalars"])
     state = load_checkpoint(run / "checkpoints" / "latest.pt")
     assert state["step"] == 400 and state["interventions_used"] == 2
     assert main(["--resume", str(run), "--steps", "700", "--no-progress"]) == 0
