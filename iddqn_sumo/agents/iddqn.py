@@ -50,6 +50,12 @@ class IDDQNConfig:
     """Largest gradient norm per update; 0 = no clipping (1)."""
     network: NetworkConfig = field(default_factory=NetworkConfig)
     """Sizes of the Q-networks."""
+    channels_last: bool = True
+    """Run the updates' convolutions in NHWC memory layout (faster on this CPU, same numbers up to rounding)."""
+    bf16: bool = False
+    """bfloat16 autocast in the updates' forward passes (AMX; changes Q-values by ~0.3 %)."""
+    compile: bool = False
+    """torch.compile the networks for the updates (first update compiles for ~20 s)."""
 
     def __post_init__(self) -> None:
         _check(self.lr > 0, "iddqn.lr must be > 0")
@@ -61,8 +67,12 @@ class IDDQNConfig:
         _check(self.huber_delta >= 0 and self.grad_clip >= 0, "iddqn.huber_delta and grad_clip must be >= 0")
 
 
-def _to_tensors(batch: dict[str, np.ndarray], device: torch.device) -> dict[str, Tensor]:
-    return {k: torch.as_tensor(v, device=device) for k, v in batch.items() if k != "index"}
+def _to_tensors(batch: dict[str, np.ndarray], device: torch.device, channels_last: bool) -> dict[str, Tensor]:
+    out = {k: torch.as_tensor(v, device=device) for k, v in batch.items() if k != "index"}
+    if channels_last:
+        for k in ("image", "next_image"):
+            out[k] = out[k].contiguous(memory_format=torch.channels_last)
+    return out
 
 
 class IDDQNAgent:
@@ -85,6 +95,12 @@ class IDDQNAgent:
         self.q2_target = copy.deepcopy(self.q2).requires_grad_(False)
         self.optimizer = torch.optim.Adam([*self.q1.parameters(), *self.q2.parameters()], lr=self.cfg.lr)
         self.updates = 0
+        if self.cfg.channels_last:
+            for net in (self.q1, self.q2, self.q1_target, self.q2_target):
+                net.to(memory_format=torch.channels_last)
+        # the modules the updates call (compiled or not); the plain modules hold the weights and act
+        nets = (self.q1, self.q2, self.q1_target, self.q2_target)
+        self._f = tuple(torch.compile(n) for n in nets) if self.cfg.compile else nets
 
     # ----------------------------------------------------------------------------------------------------------
 
@@ -106,20 +122,20 @@ class IDDQNAgent:
     def update(self, batch: dict[str, np.ndarray], lambda_h: float) -> tuple[float, np.ndarray]:
         """One gradient step on a prioritised batch; returns the loss and the new priorities |TD|."""
         cfg = self.cfg
-        b = _to_tensors(batch, self.device)
-        # 1. online Q-values at s, and Q1 at s' for the argmax
-        q1 = self.q1(b["image"], b["sensors"])
-        q2 = self.q2(b["image"], b["sensors"])
+        b = _to_tensors(batch, self.device, cfg.channels_last)
+        f1, f2, f1_target, f2_target = self._f
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=cfg.bf16):
+            # 1. online Q-values at s, and Q1 at s' for the argmax
+            q1 = f1(b["image"], b["sensors"]).float()
+            q2 = f2(b["image"], b["sensors"]).float()
+            with torch.no_grad():
+                q1_next = f1(b["next_image"], b["next_sensors"]).float()
+                q1_next_target = f1_target(b["next_image"], b["next_sensors"]).float()
+                q2_next_target = f2_target(b["next_image"], b["next_sensors"]).float()
         with torch.no_grad():
-            q1_next = self.q1(b["next_image"], b["next_sensors"])
             # 2. clipped double-Q target from both target networks
             target = clipped_double_q_target(
-                b["reward"],
-                b["terminated"].float(),
-                q1_next,
-                self.q1_target(b["next_image"], b["next_sensors"]),
-                self.q2_target(b["next_image"], b["next_sensors"]),
-                cfg.gamma,
+                b["reward"], b["terminated"].float(), q1_next, q1_next_target, q2_next_target, cfg.gamma
             )
         # 3. human-blended TD loss, weighted by importance sampling
         no_int: NoIntervention = "agent" if cfg.no_intervention == "agent" else "zero"

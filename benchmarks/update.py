@@ -1,0 +1,129 @@
+"""One iDDQN update at batch 32: milliseconds and GFLOP/s against a matmul peak measured in the same run.
+
+    python benchmarks/update.py [--presets paper fast] [--repeats 20] [--variants eager channels_last bf16 compiled]
+
+Variants: ``eager`` (fp32, NCHW), ``channels_last`` (fp32, NHWC), ``bf16`` (channels_last + bf16 autocast),
+``compiled_fp32`` (``torch.compile`` + channels_last) and ``compiled`` (``torch.compile`` + bf16 + channels_last);
+the first calls compile and are not timed. The update is the real ``IDDQNAgent.update`` (Q1 and Q2 at s, Q1 at
+s', both targets at s', backward of both, Adam, soft update). FLOPs are counted from the conv and linear layers
+(2 x multiply-adds): forward at s for two networks, at s' for three, backward ~2x forward for the two trained ones.
+Not a test: timings on a shared machine are noisy, so the script prints medians and the ratio to the matmul peak
+of the same run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from iddqn_sumo.agents.iddqn import IDDQNAgent, IDDQNConfig  # noqa: E402
+from iddqn_sumo.config import EnvConfig  # noqa: E402
+from iddqn_sumo.networks import DuelingQNetwork  # noqa: E402
+
+BATCH = 32
+
+
+def forward_flops(net: DuelingQNetwork, shape: tuple[int, int, int]) -> int:
+    """FLOPs of one forward pass of one sample (2 x multiply-adds of conv and linear layers)."""
+    total = 0
+
+    def hook(module: torch.nn.Module, inp: tuple[torch.Tensor, ...], out: torch.Tensor) -> None:
+        nonlocal total
+        if isinstance(module, torch.nn.Conv2d):
+            k = module.kernel_size[0] * module.kernel_size[1]
+            total += 2 * module.in_channels * k * out.shape[1] * out.shape[2] * out.shape[3]
+        elif isinstance(module, torch.nn.Linear):
+            total += 2 * module.in_features * module.out_features
+
+    handles = [m.register_forward_hook(hook) for m in net.modules() if isinstance(m, torch.nn.Conv2d | torch.nn.Linear)]
+    with torch.no_grad():
+        net(torch.zeros(1, *shape, dtype=torch.uint8), torch.zeros(1, 6))
+    for h in handles:
+        h.remove()
+    return total
+
+
+def matmul_peak(dtype: torch.dtype, n: int = 2048, repeats: int = 10) -> float:
+    """GFLOP/s of an n x n matmul (median)."""
+    a = torch.randn(n, n).to(dtype)
+    b = torch.randn(n, n).to(dtype)
+    for _ in range(3):
+        a @ b
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        a @ b
+        times.append(time.perf_counter() - t)
+    return 2 * n**3 / statistics.median(times) / 1e9
+
+
+def make_batch(shape: tuple[int, int, int], rng: np.random.Generator) -> dict[str, np.ndarray]:
+    return {
+        "index": np.arange(BATCH),
+        "weight": np.ones(BATCH, np.float32),
+        "image": rng.integers(0, 256, (BATCH, *shape), dtype=np.uint8),
+        "next_image": rng.integers(0, 256, (BATCH, *shape), dtype=np.uint8),
+        "sensors": rng.normal(size=(BATCH, 6)).astype(np.float32),
+        "next_sensors": rng.normal(size=(BATCH, 6)).astype(np.float32),
+        "a_agent": rng.integers(0, 33, BATCH),
+        "a_human": np.where(rng.random(BATCH) < 0.2, rng.integers(0, 33, BATCH), -1),
+        "intervened": rng.random(BATCH) < 0.2,
+        "reward": rng.random(BATCH).astype(np.float32),
+        "terminated": rng.random(BATCH) < 0.05,
+        "truncated": np.zeros(BATCH, bool),
+    }
+
+
+def time_update(preset: str, variant: str, repeats: int) -> float:
+    shape = EnvConfig.preset(preset).obs.shape
+    cfg = IDDQNConfig(
+        channels_last=variant != "eager", bf16=variant in ("bf16", "compiled"), compile=variant.startswith("compiled")
+    )
+    agent = IDDQNAgent(shape, 6, 33, cfg)
+    batch = make_batch(shape, np.random.default_rng(0))
+    for _ in range(5 if variant.startswith("compiled") else 3):
+        agent.update(batch, 0.5)
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        agent.update(batch, 0.5)
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--presets", nargs="+", default=["paper", "fast"])
+    p.add_argument("--variants", nargs="+", default=["eager", "channels_last", "bf16", "compiled_fp32", "compiled"])
+    p.add_argument("--repeats", type=int, default=20)
+    args = p.parse_args()
+    peak32, peak16 = matmul_peak(torch.float32), matmul_peak(torch.bfloat16)
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads")
+    print(f"matmul peak: fp32 {peak32:.0f} GFLOP/s, bf16 {peak16:.0f} GFLOP/s (2048 x 2048, same run)")
+    print(f"{'preset':8s} {'variant':14s} {'ms/update':>10s} {'GFLOP':>7s} {'GFLOP/s':>8s} {'of peak':>8s}")
+    for preset in args.presets:
+        shape = EnvConfig.preset(preset).obs.shape
+        f = forward_flops(DuelingQNetwork(shape, 6, 33), shape)
+        flops = BATCH * f * (2 + 3 + 2 * 2)  # forward: 2 at s, 3 at s'; backward ~2x forward for the 2 trained
+        for variant in args.variants:
+            try:
+                sec = time_update(preset, variant, args.repeats)
+            except Exception as e:  # e.g. torch.compile unavailable: report and go on
+                print(f"{preset:8s} {variant:14s} failed: {type(e).__name__}: {str(e).splitlines()[0][:80]}")
+                continue
+            peak = peak16 if variant in ("bf16", "compiled") else peak32
+            rate = flops / sec / 1e9
+            print(f"{preset:8s} {variant:14s} {sec * 1e3:10.1f} {flops / 1e9:7.1f} {rate:8.0f} {rate / peak:8.1%}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
