@@ -306,7 +306,8 @@ class Trainer:
         self.human.reset()
         return obs, info
 
-    def run(self, progress: bool = True) -> Path:
+    def run(self, progress: bool = True, max_wall_s: float | None = None) -> Path:
+        """Train until ``total_steps`` (or Ctrl-C, or ``max_wall_s`` seconds); always ends with a checkpoint."""
         cfg = self.cfg
         from tqdm import tqdm
 
@@ -324,6 +325,8 @@ class Trainer:
             ep_return, ep_len, ep_human, losses = 0.0, 0, 0, []
             in_window = -1
             while self.step < cfg.total_steps and not self._stop:
+                if max_wall_s is not None and self.step % 100 == 0 and time.perf_counter() - t0 > max_wall_s:
+                    break
                 eps = epsilon(self.step, cfg.epsilon)
                 lam = lambda_h(self.step, cfg.lambda_h) if cfg.method == "iddqn" else 0.0
                 k = intervention_index(self.step, cfg.interventions) if cfg.method == "iddqn" else -1
