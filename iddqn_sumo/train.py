@@ -193,7 +193,8 @@ def run_dir_name(cfg: TrainConfig, root: Path) -> Path:
 class Trainer:
     """Runs Algorithm 1 for one run folder."""
 
-    def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False) -> None:
+    def __init__(self, cfg: TrainConfig, run_dir: Path, resume: bool = False, human: Any | None = None) -> None:
+        """``human``: any object with ``act(obs, info) -> int`` and ``reset()`` (default: the scripted driver)."""
         self.cfg = cfg
         self.dir = run_dir
         for sub in ("metrics", "checkpoints", "store"):
@@ -204,7 +205,9 @@ class Trainer:
         torch.manual_seed(cfg.seed)
         self.agent = IDDQNAgent(obs_cfg.shape, 6, cfg.env.ego.n_actions, cfg.learner)
         self.replay = PrioritizedReplay(cfg.replay, frame_shape, stack=obs_cfg.frames)
-        self.human = ScriptedDriver(cfg.driver, ego=cfg.env.ego, obs=obs_cfg, step_length_s=cfg.env.sim.step_length_s)
+        self.human = human or ScriptedDriver(
+            cfg.driver, ego=cfg.env.ego, obs=obs_cfg, step_length_s=cfg.env.sim.step_length_s
+        )
         seeds = np.random.SeedSequence(cfg.seed).spawn(2)
         self.act_rng = np.random.default_rng(seeds[0])
         self.replay_rng = np.random.default_rng(seeds[1])

@@ -128,3 +128,26 @@ def test_learning_check_iddqn_beats_the_untrained_policy(tmp_path: Path) -> None
     trained = _greedy_return(cfg, load_checkpoint(run / "checkpoints" / "latest.pt"), range(500, 506))
     untrained = _greedy_return(cfg, None, range(500, 506))
     assert trained > untrained + 100 and trained > 2 * untrained, (trained, untrained)
+
+
+class _StraightHuman:
+    """A human source that always steers straight (any object with act(obs, info) and reset() will do)."""
+
+    def act(self, obs: dict, info: dict) -> int:
+        return 16
+
+    def reset(self, seed: int | None = None) -> None:
+        pass
+
+
+def test_any_human_policy_can_intervene(tmp_path: Path) -> None:
+    from dataclasses import replace
+
+    from iddqn_sumo.schedules import InterventionConfig
+
+    cfg = replace(TrainConfig.preset("tiny"), total_steps=120, interventions=InterventionConfig(h_freq=60, h_steps=20))
+    run = tmp_path / "run"
+    Trainer(cfg, run, human=_StraightHuman()).run(progress=False)
+    data = read_store(run / "store")
+    assert data["intervened"].sum() == 40
+    assert (data["a_human"][data["intervened"]] == 16).all()
