@@ -151,3 +151,24 @@ def test_any_human_policy_can_intervene(tmp_path: Path) -> None:
     data = read_store(run / "store")
     assert data["intervened"].sum() == 40
     assert (data["a_human"][data["intervened"]] == 16).all()
+
+
+def test_ctrl_c_checkpoints_and_exits_cleanly(tmp_path: Path) -> None:
+    import signal
+    import time
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "iddqn_sumo.train", "residential", "--preset", "tiny", "--steps", "100000",
+         "--out", str(tmp_path), "--no-progress", "--h-steps", "0"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+    )  # fmt: skip
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(tmp_path.glob("*/checkpoints/step_00001000.pt")):
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 0, err
+    run = next(tmp_path.iterdir())
+    state = load_checkpoint(run / "checkpoints" / "latest.pt")
+    assert 1000 <= state["step"] < 100000
+    assert len(read_store(run / "store")["env_step"]) == state["step"]
