@@ -63,3 +63,39 @@ def test_a_corrupted_chunk_is_named(tmp_path: Path) -> None:
         read_store(tmp_path)
     with pytest.raises(StoreError, match="no store chunks"):
         read_store(tmp_path / "nothing")
+
+
+@pytest.mark.sumo
+def test_store_size_at_the_paper_raster(tmp_path: Path) -> None:
+    """Target: <= 1 GB per 100k transitions at the paper raster (clean frames compress well at any light)."""
+    from human_oracle import ScriptedDriver
+    from iddqn_sumo.env import DrivingEnv
+
+    env = DrivingEnv("residential", preset="paper")
+    drv = ScriptedDriver(ego=env.cfg.ego, obs=env.cfg.obs)
+    w = StoreWriter(tmp_path, (3, 100, 256), chunk_size=200)
+    n = 0
+    try:
+        for ep in range(3):  # episode seeds 0-2 give day, dusk and night
+            obs, info = env.reset(seed=ep)
+            drv.reset()
+            ras = env.rasterizer
+            w.start_episode(ep, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+            for _ in range(150):
+                a = drv.act(obs, info)
+                obs, r, term, trunc, info = env.step(a)
+                n += 1
+                p = info["reward_parts"]
+                w.add(
+                    ras.last_clean, obs["sensors"], episode=ep, step=info["step"], env_step=n, a_agent=a, a_human=-1,
+                    intervened=False, reward=r, r_pos=p["r_pos"], r_sm=p["r_sm"], r_cr=p["r_cr"],
+                    crashed=info["crashed"], terminated=term, truncated=trunc, light=ras.light_index,
+                    noise_index=ras.last_noise_index,
+                )  # fmt: skip
+                if term or trunc:
+                    break
+    finally:
+        env.close()
+    w.close()
+    size = sum(p.stat().st_size for p in chunk_paths(tmp_path))
+    assert size / n * 100_000 <= 1e9
