@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 
 from .cli import run_cli
-from .config import load_toml
+from .config import atomic_write_bytes, load_toml
 from .errors import ConfigError
 
 EVAL_SEED_BASE = 1_000_000
@@ -104,8 +104,6 @@ def evaluate(
 
 
 def main_command(args: argparse.Namespace) -> int:
-    from .train import _atomic_bytes
-
     rows, summary = evaluate(args.run, args.scenario, args.episodes, args.workers, args.checkpoint)
     out = args.run / "eval" / args.scenario.replace("/", "_")
     out.mkdir(parents=True, exist_ok=True)
@@ -113,9 +111,9 @@ def main_command(args: argparse.Namespace) -> int:
     w = csv.DictWriter(text, fieldnames=FIELDS)
     w.writeheader()
     w.writerows({k: (f"{v:.6f}" if k == "return" else v) for k, v in r.items()} for r in rows)
-    _atomic_bytes(out / "episodes.csv", text.getvalue().encode())
+    atomic_write_bytes(out / "episodes.csv", text.getvalue().encode())
     summary = {"scenario": args.scenario, "checkpoint": args.checkpoint, **summary}  # type: ignore[dict-item]
-    _atomic_bytes(out / "summary.json", (json.dumps(summary, indent=2) + "\n").encode())
+    atomic_write_bytes(out / "summary.json", (json.dumps(summary, indent=2) + "\n").encode())
     print(
         f"{args.scenario}: return {summary['return_mean']:.2f} +- {summary['return_std']:.2f} over "
         f"{summary['episodes']} episodes, success {summary['success_rate']:.0%}, crashes {summary['crash_rate']:.0%}"

@@ -55,6 +55,15 @@ def _at(q: Tensor, action: Tensor) -> Tensor:
     return q.gather(1, action.clamp(min=0).long().unsqueeze(1)).squeeze(1)
 
 
+def _blend(
+    human: Tensor, agent: Tensor, intervened: Tensor, lambda_h: float | Tensor, no_intervention: NoIntervention
+) -> Tensor:
+    """lambda_h * human + (1 - lambda_h) * agent where intervened; elsewhere per ``no_intervention``."""
+    lam = torch.as_tensor(lambda_h, dtype=agent.dtype, device=agent.device)
+    without = agent if no_intervention == "agent" else (1.0 - lam) * agent
+    return torch.where(intervened.to(torch.bool), lam * human + (1.0 - lam) * agent, without)
+
+
 def combined_q(
     q1: Tensor,
     q2: Tensor,
@@ -69,13 +78,9 @@ def combined_q(
     On rows without intervention (``intervened`` false, ``a_human`` = -1) the human term follows
     ``no_intervention`` (see the module docstring).
     """
-    lam = torch.as_tensor(lambda_h, dtype=q1.dtype, device=q1.device)
     agent = torch.minimum(_at(q1, a_agent), _at(q2, a_agent))
     human = torch.minimum(_at(q1, a_human), _at(q2, a_human))
-    mask = intervened.to(torch.bool)
-    blended = lam * human + (1.0 - lam) * agent
-    without = agent if no_intervention == "agent" else (1.0 - lam) * agent
-    return torch.where(mask, blended, without)
+    return _blend(human, agent, intervened, lambda_h, no_intervention)
 
 
 def per_network_q(
@@ -87,11 +92,7 @@ def per_network_q(
     no_intervention: NoIntervention = "agent",
 ) -> Tensor:
     """One network's own blend lambda_h Q_i(s, a_h) + (1 - lambda_h) Q_i(s, a_agent), shape (B,)."""
-    lam = torch.as_tensor(lambda_h, dtype=q.dtype, device=q.device)
-    agent = _at(q, a_agent)
-    blended = lam * _at(q, a_human) + (1.0 - lam) * agent
-    without = agent if no_intervention == "agent" else (1.0 - lam) * agent
-    return torch.where(intervened.to(torch.bool), blended, without)
+    return _blend(_at(q, a_human), _at(q, a_agent), intervened, lambda_h, no_intervention)
 
 
 def td_loss(prediction: Tensor, target: Tensor, weights: Tensor, huber_delta: float | None = None) -> Tensor:

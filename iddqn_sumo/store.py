@@ -16,15 +16,15 @@ observation. Stacks of 4 frames are rebuilt from these like the replay buffer do
 
 from __future__ import annotations
 
-import os
+import io
 import re
-import tempfile
 import zipfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from .config import atomic_write_bytes
 from .errors import IddqnSumoError
 
 CHUNK_RE = re.compile(r"^chunk_(\d{6})\.npz$")
@@ -53,16 +53,9 @@ class StoreError(IddqnSumoError):
 
 
 def _atomic_savez(path: Path, arrays: dict[str, np.ndarray]) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            np.savez_compressed(fh, **arrays)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **arrays)
+    atomic_write_bytes(path, buf.getvalue())
 
 
 def chunk_paths(directory: str | Path) -> list[Path]:

@@ -24,10 +24,8 @@ import csv
 import datetime as dt
 import io
 import math
-import os
 import signal
 import sys
-import tempfile
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -40,7 +38,7 @@ from human_oracle.scripted import DriverConfig, ScriptedDriver
 
 from .agents.iddqn import IDDQNAgent, IDDQNConfig
 from .cli import run_cli
-from .config import EnvConfig, ObsConfig, TrafficConfig, _check, load_toml, merge, save_toml
+from .config import EnvConfig, ObsConfig, TrafficConfig, _check, atomic_write_bytes, load_toml, merge, save_toml
 from .env import DrivingEnv
 from .errors import ConfigError
 from .networks import NetworkConfig
@@ -119,24 +117,11 @@ class TrainConfig:
 # files
 
 
-def _atomic_bytes(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def save_checkpoint(path: Path, state: dict[str, Any]) -> None:
     """torch.save to a temp file, then rename (a kill never leaves half a checkpoint)."""
     buf = io.BytesIO()
     torch.save(state, buf)
-    _atomic_bytes(path, buf.getvalue())
+    atomic_write_bytes(path, buf.getvalue())
 
 
 def load_checkpoint(path: Path) -> dict[str, Any]:
@@ -171,7 +156,7 @@ def _csv_truncate(path: Path, fields: tuple[str, ...], env_step: int) -> None:
     w = csv.DictWriter(text, fieldnames=fields, lineterminator="\r\n")
     w.writeheader()
     w.writerows(keep)
-    _atomic_bytes(path, text.getvalue().encode())
+    atomic_write_bytes(path, text.getvalue().encode())
 
 
 def run_dir_name(cfg: TrainConfig, root: Path) -> Path:
