@@ -163,19 +163,21 @@ class StoreWriter:
 
 def truncate_after(directory: str | Path, env_step: int) -> int:
     """Drop every record with ``env_step`` above the given one (e.g. written after the checkpoint a run resumes
-    from), rewriting the affected chunks atomically; returns the number of records dropped."""
+    from), and the first-observation records of episodes left without any transition, rewriting the affected
+    chunks atomically; returns the number of transitions dropped."""
+    paths = chunk_paths(directory)
+    chunks = [load_chunk(p) for p in paths]
+    last_episode = max((int(c["episode"][c["env_step"] <= env_step].max(initial=-1)) for c in chunks), default=-1)
     dropped = 0
-    for path in chunk_paths(directory):
-        data = load_chunk(path)
+    for path, data in zip(paths, chunks, strict=True):
         keep = data["env_step"] <= env_step
-        if keep.all():
+        rkeep = data["reset_episode"] <= last_episode
+        if keep.all() and rkeep.all():
             continue
         dropped += int((~keep).sum())
-        if not keep.any():
+        if not keep.any() and not rkeep.any():
             path.unlink()
             continue
-        last_episode = int(data["episode"][keep].max())
-        rkeep = data["reset_episode"] <= last_episode
         out = {k: (v[keep] if k in STEP_FIELDS or k in ("frame", "sensors") else v[rkeep]) for k, v in data.items()}
         _atomic_savez(path, out)
     return dropped

@@ -311,7 +311,10 @@ class Trainer:
         try:
             obs, info = self._start_episode()
             ep_return, ep_len, ep_human, losses = 0.0, 0, 0, []
-            in_window = -1
+            # a run resumed inside an intervention window must not count that intervention twice
+            in_window = (
+                intervention_index(self.step - 1, cfg.interventions) if self.step > 0 and cfg.method == "iddqn" else -1
+            )
             while self.step < cfg.total_steps and not self._stop:
                 if max_wall_s is not None and self.step % 100 == 0 and time.perf_counter() - t0 > max_wall_s:
                     break

@@ -53,6 +53,10 @@ def test_truncate_after_a_checkpoint(tmp_path: Path) -> None:
     assert truncate_after(tmp_path, 5) == 4
     data = read_store(tmp_path)
     assert data["env_step"].tolist() == [1, 2, 3, 4, 5] and data["reset_episode"].tolist() == [0, 1]
+    # a checkpoint right after an episode ended: the next episode's first observation has no transition yet
+    assert truncate_after(tmp_path, 3) == 2
+    data = read_store(tmp_path)
+    assert data["env_step"].tolist() == [1, 2, 3] and data["reset_episode"].tolist() == [0]
 
 
 def test_a_corrupted_chunk_is_named(tmp_path: Path) -> None:

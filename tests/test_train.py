@@ -30,7 +30,7 @@ def _episodes(run: Path) -> list[dict[str, str]]:
 
 
 def test_train_resume_evaluate(tmp_path: Path) -> None:
-    run = _train(tmp_path, "--steps", "400", "--h-freq", "200", "--h-steps", "50")
+    run = _train(tmp_path, "--steps", "420", "--h-freq", "200", "--h-steps", "50")  # stops inside a window
     assert run.name.startswith("residential__iddqn__0__")
     assert {p.name for p in run.iterdir()} >= {"config.toml", "metrics", "checkpoints", "store", "tb"}
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
@@ -39,9 +39,13 @@ def test_train_resume_evaluate(tmp_path: Path) -> None:
     events.Reload()
     assert {"episode/return", "schedule/lambda_h", "train/loss"} <= set(events.Tags()["scalars"])
     state = load_checkpoint(run / "checkpoints" / "latest.pt")
-    assert state["step"] == 400 and state["interventions_used"] == 2
+    assert state["step"] == 420 and state["interventions_used"] == 3
     assert main(["--resume", str(run), "--steps", "700", "--no-progress"]) == 0
+    state = load_checkpoint(run / "checkpoints" / "latest.pt")
+    assert state["step"] == 700 and state["interventions_used"] == 4  # the window 400-449 counted once
     data = read_store(run / "store")
+    assert data["intervened"].sum() == 4 * 50
+    assert len(set(data["reset_episode"].tolist())) == len(data["reset_episode"])
     # exactly one record per env step, none lost or duplicated across the resume
     assert data["env_step"].tolist() == list(range(1, 701))
     assert (np.diff(data["episode"]) >= 0).all()
