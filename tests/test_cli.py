@@ -76,3 +76,21 @@ def test_non_numeric_cli_value(tmp_path: Path) -> None:
 def test_build_check_reports_up_to_date() -> None:
     r = _run("sumo_scenarios", "build", "--check")
     assert r.returncode == 0 and "up to date" in r.stdout
+
+
+def test_demonstrations_in_the_store_format(tmp_path: Path) -> None:
+    from iddqn_sumo.store import read_store
+
+    out = tmp_path / "demos"
+    r = _run("human_oracle.demonstrate", "coastal", "--steps", "120", "--out", str(out), "--preset", "tiny",
+             "--no-progress")  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    data = read_store(out / "store")
+    assert data["env_step"].tolist() == list(range(1, 121))
+    assert data["intervened"].all() and (data["a_agent"] == data["a_human"]).all()
+    assert (out / "config.toml").is_file() and (out / "driver.toml").is_file()
+    # a second recording into the same folder is refused and changes nothing
+    before = sorted(p.name for p in (out / "store").iterdir())
+    r = _run("human_oracle.demonstrate", "coastal", "--steps", "10", "--out", str(out), "--preset", "tiny")
+    assert r.returncode == 2 and "not empty" in r.stderr
+    assert sorted(p.name for p in (out / "store").iterdir()) == before

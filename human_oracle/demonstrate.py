@@ -1,0 +1,90 @@
+"""``python -m human_oracle.demonstrate SCENARIO --steps 15000 --out demos/``: record expert demonstrations.
+
+The human source (the scripted driver for now) drives every step; each transition goes to ``OUT/store/`` in the
+same chunk format as a training run's D_store (:mod:`iddqn_sumo.store`), with ``a_agent = a_human`` = the expert's
+action and ``intervened`` true, so BC, HG-DAgger and DQfD read demonstrations and training data alike.
+``OUT/config.toml`` holds the env config, ``OUT/driver.toml`` the driver's.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from iddqn_sumo.cli import run_cli
+
+
+def make_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m human_oracle.demonstrate", description=__doc__.splitlines()[0])
+    p.add_argument("scenario", help="residential, coastal or the path of a SUMO .net.xml")
+    p.add_argument("--steps", type=int, default=15_000, help="transitions to record (default 15000)")
+    p.add_argument("--out", type=Path, required=True, help="output folder (must not exist or be empty)")
+    p.add_argument("--preset", default="fast", choices=("paper", "fast", "tiny"), help="env preset")
+    p.add_argument("--seed", type=int, default=0, help="seed of the first episode")
+    p.add_argument("--skill", type=float, default=1.0, help="driver skill in [0, 1]")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--debug", action="store_true", help="show tracebacks")
+    return p
+
+
+def record(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from human_oracle.scripted import DriverConfig, ScriptedDriver
+    from iddqn_sumo.config import EnvConfig, ObsConfig, save_toml
+    from iddqn_sumo.env import DrivingEnv
+    from iddqn_sumo.errors import ConfigError
+    from iddqn_sumo.store import StoreWriter
+
+    if args.steps < 1:
+        raise ValueError(f"--steps must be >= 1, got {args.steps}")
+    out: Path = args.out
+    if out.exists() and any(out.iterdir()):
+        raise ConfigError(f"output folder {out} exists and is not empty; choose a new --out")
+    cfg = EnvConfig.preset(args.preset)
+    driver_cfg = DriverConfig(skill=args.skill, seed=args.seed)
+    env = DrivingEnv(args.scenario, config=cfg)
+    out.mkdir(parents=True, exist_ok=True)
+    save_toml(cfg, out / "config.toml")
+    save_toml(driver_cfg, out / "driver.toml")
+    human = ScriptedDriver(driver_cfg, ego=cfg.ego, obs=cfg.obs, step_length_s=cfg.sim.step_length_s)
+    store = StoreWriter(out / "store", (ObsConfig.channels_per_frame, cfg.obs.height_px, cfg.obs.width_px))
+    bar = tqdm(total=args.steps, unit="step", disable=args.no_progress, file=sys.stderr, mininterval=1.0)
+    episode, successes = 0, 0
+    try:
+        obs, info = env.reset(seed=args.seed)
+        ras = env.rasterizer
+        store.start_episode(episode, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+        human.reset()
+        for n in range(1, args.steps + 1):
+            a = int(human.act(obs, info))
+            obs, r, term, trunc, info = env.step(a)
+            p = info["reward_parts"]
+            store.add(
+                ras.last_clean, obs["sensors"], episode=episode, step=info["step"], env_step=n, a_agent=a, a_human=a,
+                intervened=True, reward=r, r_pos=p["r_pos"], r_sm=p["r_sm"], r_cr=p["r_cr"], crashed=info["crashed"],
+                terminated=term, truncated=trunc, light=ras.light_index, noise_index=ras.last_noise_index,
+            )  # fmt: skip
+            bar.update(1)
+            if (term or trunc) and n < args.steps:
+                successes += int(info["success"])
+                episode += 1
+                obs, info = env.reset()
+                store.start_episode(episode, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+                human.reset()
+                bar.set_postfix(episodes=episode, successes=successes)
+    finally:
+        bar.close()
+        store.close()
+        env.close()
+    print(f"recorded {args.steps} transitions in {episode + 1} episodes ({successes} successes) -> {out}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    return run_cli(make_parser(), record, argv)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
