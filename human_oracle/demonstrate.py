@@ -54,24 +54,19 @@ def record(args: argparse.Namespace) -> int:
     episode, successes = 0, 0
     try:
         obs, info = env.reset(seed=args.seed)
-        ras = env.rasterizer
-        store.start_episode(episode, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+        store.record_reset(episode, env, obs)
         human.reset()
         for n in range(1, args.steps + 1):
             a = int(human.act(obs, info))
             obs, r, term, trunc, info = env.step(a)
-            p = info["reward_parts"]
-            store.add(
-                ras.last_clean, obs["sensors"], episode=episode, step=info["step"], env_step=n, a_agent=a, a_human=a,
-                intervened=True, reward=r, r_pos=p["r_pos"], r_sm=p["r_sm"], r_cr=p["r_cr"], crashed=info["crashed"],
-                terminated=term, truncated=trunc, light=ras.light_index, noise_index=ras.last_noise_index,
-            )  # fmt: skip
+            store.record_step(env, obs, r, term, trunc, info, episode=episode, env_step=n, a_agent=a, a_human=a,
+                              intervened=True)  # fmt: skip
             bar.update(1)
             if (term or trunc) and n < args.steps:
                 successes += int(info["success"])
                 episode += 1
                 obs, info = env.reset()
-                store.start_episode(episode, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+                store.record_reset(episode, env, obs)
                 human.reset()
                 bar.set_postfix(episodes=episode, successes=successes)
     finally:

@@ -129,6 +129,36 @@ class StoreWriter:
         if len(self._steps) >= self.chunk_size:
             self.flush()
 
+    def record_reset(self, episode: int, env: Any, obs: dict[str, np.ndarray]) -> None:
+        """The first observation of an episode, just after ``env.reset()`` (a DrivingEnv)."""
+        ras = env.rasterizer
+        self.start_episode(episode, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+
+    def record_step(
+        self,
+        env: Any,
+        next_obs: dict[str, np.ndarray],
+        reward: float,
+        terminated: bool,
+        truncated: bool,
+        info: dict[str, Any],
+        *,
+        episode: int,
+        env_step: int,
+        a_agent: int,
+        a_human: int,
+        intervened: bool,
+    ) -> None:
+        """One transition, just after ``env.step()`` (a DrivingEnv): its clean frame, light, noise and reward parts."""
+        ras = env.rasterizer
+        parts = info["reward_parts"]
+        self.add(
+            ras.last_clean, next_obs["sensors"], episode=episode, step=info["step"], env_step=env_step,
+            a_agent=a_agent, a_human=a_human, intervened=intervened, reward=reward, r_pos=parts["r_pos"],
+            r_sm=parts["r_sm"], r_cr=parts["r_cr"], crashed=info["crashed"], terminated=terminated,
+            truncated=truncated, light=ras.light_index, noise_index=ras.last_noise_index,
+        )  # fmt: skip
+
     def flush(self) -> None:
         """Write the pending records (if any) as the next chunk."""
         if not self._steps and not self._resets:

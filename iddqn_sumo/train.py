@@ -289,8 +289,7 @@ class Trainer:
     def _start_episode(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         obs, info = self.env.reset(seed=self.cfg.seed if self.step == 0 and self.episode == 0 else None)
         self.replay.start_episode(obs)
-        ras = self.env.rasterizer
-        self.store.start_episode(self.episode, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+        self.store.record_reset(self.episode, self.env, obs)
         self.human.reset()
         return obs, info
 
@@ -335,13 +334,9 @@ class Trainer:
                 info["intervened"], info["human_action"] = intervened, a_human
                 self.step += 1
                 self.replay.add(a_agent, a_human, intervened, reward, next_obs, terminated, truncated)
-                ras = self.env.rasterizer
-                parts = info["reward_parts"]
-                self.store.add(
-                    ras.last_clean, next_obs["sensors"], episode=self.episode, step=info["step"], env_step=self.step,
-                    a_agent=a_agent, a_human=a_human, intervened=intervened, reward=reward, r_pos=parts["r_pos"],
-                    r_sm=parts["r_sm"], r_cr=parts["r_cr"], crashed=info["crashed"], terminated=terminated,
-                    truncated=truncated, light=ras.light_index, noise_index=ras.last_noise_index,
+                self.store.record_step(
+                    self.env, next_obs, reward, terminated, truncated, info, episode=self.episode,
+                    env_step=self.step, a_agent=a_agent, a_human=a_human, intervened=intervened,
                 )  # fmt: skip
                 ep_return += reward
                 ep_len += 1

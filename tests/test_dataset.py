@@ -25,20 +25,14 @@ def test_rebuilt_observations_equal_the_live_ones(tmp_path: Path) -> None:
     try:
         for ep in range(6):  # short episodes of random-ish steering: several episode starts and light levels
             obs, _ = env.reset(seed=ep)
-            ras = env.rasterizer
-            lights.add(ras.light_index)
-            w.start_episode(ep, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+            lights.add(env.rasterizer.light_index)
+            w.record_reset(ep, env, obs)
             for _ in range(40):
                 a = int(np.clip(16 + rng.integers(-3, 4), 0, 32))
                 nxt, r, term, trunc, info = env.step(a)
                 n += 1
-                p = info["reward_parts"]
-                w.add(
-                    ras.last_clean, nxt["sensors"], episode=ep, step=info["step"], env_step=n, a_agent=a, a_human=-1,
-                    intervened=False, reward=r, r_pos=p["r_pos"], r_sm=p["r_sm"], r_cr=p["r_cr"],
-                    crashed=info["crashed"], terminated=term, truncated=trunc, light=ras.light_index,
-                    noise_index=ras.last_noise_index,
-                )  # fmt: skip
+                w.record_step(env, nxt, r, term, trunc, info, episode=ep, env_step=n, a_agent=a, a_human=-1,
+                              intervened=False)  # fmt: skip
                 live.append((obs, nxt))
                 obs = nxt
                 if term or trunc:

@@ -83,19 +83,13 @@ def test_store_size_at_the_paper_raster(tmp_path: Path) -> None:
         for ep in range(3):  # episode seeds 0-2 give day, dusk and night
             obs, info = env.reset(seed=ep)
             drv.reset()
-            ras = env.rasterizer
-            w.start_episode(ep, ras.last_clean, ras.last_noise_index, obs["sensors"], ras.light_index)
+            w.record_reset(ep, env, obs)
             for _ in range(150):
                 a = drv.act(obs, info)
                 obs, r, term, trunc, info = env.step(a)
                 n += 1
-                p = info["reward_parts"]
-                w.add(
-                    ras.last_clean, obs["sensors"], episode=ep, step=info["step"], env_step=n, a_agent=a, a_human=-1,
-                    intervened=False, reward=r, r_pos=p["r_pos"], r_sm=p["r_sm"], r_cr=p["r_cr"],
-                    crashed=info["crashed"], terminated=term, truncated=trunc, light=ras.light_index,
-                    noise_index=ras.last_noise_index,
-                )  # fmt: skip
+                w.record_step(env, obs, r, term, trunc, info, episode=ep, env_step=n, a_agent=a, a_human=-1,
+                              intervened=False)  # fmt: skip
                 if term or trunc:
                     break
     finally:
