@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import Any
 
 from iddqn_sumo.cli import run_cli
 
@@ -28,14 +29,52 @@ def make_parser() -> argparse.ArgumentParser:
     return p
 
 
-def record(args: argparse.Namespace) -> int:
+def record_demonstrations(
+    env: Any, human: Any, store_dir: Path, steps: int, seed: int, store_chunk: int = 1_000, progress: bool = True
+) -> tuple[int, int]:
+    """Let ``human`` drive ``env`` for ``steps`` transitions into a store at ``store_dir``; (episodes, successes).
+
+    Every transition has ``a_agent = a_human`` = the expert's action and ``intervened`` true. The last episode may
+    stop unfinished at ``steps``.
+    """
     from tqdm import tqdm
 
+    from iddqn_sumo.config import ObsConfig
+    from iddqn_sumo.store import StoreWriter
+
+    obs_cfg = env.cfg.obs
+    store = StoreWriter(store_dir, (ObsConfig.channels_per_frame, obs_cfg.height_px, obs_cfg.width_px), store_chunk)
+    bar = tqdm(total=steps, unit="step", disable=not progress, file=sys.stderr, mininterval=1.0, desc="demonstrations")
+    episode, successes = 0, 0
+    try:
+        obs, info = env.reset(seed=seed)
+        store.record_reset(episode, env, obs)
+        human.reset()
+        for n in range(1, steps + 1):
+            a = int(human.act(obs, info))
+            obs, r, term, trunc, info = env.step(a)
+            store.record_step(env, obs, r, term, trunc, info, episode=episode, env_step=n, a_agent=a, a_human=a,
+                              intervened=True)  # fmt: skip
+            bar.update(1)
+            if term or trunc:
+                successes += int(info["success"])
+                if n < steps:
+                    episode += 1
+                    obs, info = env.reset()
+                    store.record_reset(episode, env, obs)
+                    human.reset()
+                    bar.set_postfix(episodes=episode, successes=successes)
+    finally:
+        bar.close()
+        store.close()
+    return episode + 1, successes
+
+
+def record(args: argparse.Namespace) -> int:
     from human_oracle.scripted import DriverConfig, ScriptedDriver
-    from iddqn_sumo.config import EnvConfig, ObsConfig, save_toml
+    from iddqn_sumo.config import EnvConfig, save_toml
     from iddqn_sumo.env import DrivingEnv
     from iddqn_sumo.errors import ConfigError
-    from iddqn_sumo.store import StoreWriter
 
     if args.steps < 1:
         raise ValueError(f"--steps must be >= 1, got {args.steps}")
@@ -49,31 +88,12 @@ def record(args: argparse.Namespace) -> int:
     save_toml(cfg, out / "config.toml")
     save_toml(driver_cfg, out / "driver.toml")
     human = ScriptedDriver(driver_cfg, ego=cfg.ego, obs=cfg.obs, step_length_s=cfg.sim.step_length_s)
-    store = StoreWriter(out / "store", (ObsConfig.channels_per_frame, cfg.obs.height_px, cfg.obs.width_px))
-    bar = tqdm(total=args.steps, unit="step", disable=args.no_progress, file=sys.stderr, mininterval=1.0)
-    episode, successes = 0, 0
     try:
-        obs, info = env.reset(seed=args.seed)
-        store.record_reset(episode, env, obs)
-        human.reset()
-        for n in range(1, args.steps + 1):
-            a = int(human.act(obs, info))
-            obs, r, term, trunc, info = env.step(a)
-            store.record_step(env, obs, r, term, trunc, info, episode=episode, env_step=n, a_agent=a, a_human=a,
-                              intervened=True)  # fmt: skip
-            bar.update(1)
-            if (term or trunc) and n < args.steps:
-                successes += int(info["success"])
-                episode += 1
-                obs, info = env.reset()
-                store.record_reset(episode, env, obs)
-                human.reset()
-                bar.set_postfix(episodes=episode, successes=successes)
+        episodes, successes = record_demonstrations(env, human, out / "store", args.steps, args.seed,
+                                                    progress=not args.no_progress)  # fmt: skip
     finally:
-        bar.close()
-        store.close()
         env.close()
-    print(f"recorded {args.steps} transitions in {episode + 1} episodes ({successes} successes) -> {out}")
+    print(f"recorded {args.steps} transitions in {episodes} episodes ({successes} successes) -> {out}")
     return 0
 
 

@@ -52,22 +52,41 @@ class StoreDataset:
         for i in np.nonzero(first)[0]:
             prev[i] = reset_sensors[int(episode[i])]
         self.sensors = prev
+        self._lit: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.next_frame)
 
+    def lit_frames(self) -> np.ndarray:
+        """Every frame as observed (light and noise applied), computed once and kept (N_frames, 3, H, W)."""
+        if self._lit is None:
+            self._lit = np.stack([
+                apply_light(f, int(li), int(ni), self.light)
+                for f, li, ni in zip(self.frames, self.frame_light, self.frame_noise, strict=True)
+            ])  # fmt: skip
+        return self._lit
+
     def _stack(self, idx: np.ndarray, newest_offset: int) -> np.ndarray:
         """Stacks (B, stack*3, H, W) whose newest frame is ``newest_offset`` transitions from s' (0 = s', -1 = s)."""
-        rows = []
-        for i in idx:
-            ids = []
-            for back in range(self.stack - 1, -1, -1):
-                k = self.pos_in_episode[i] + newest_offset - back  # steps into the stored episode; <0 = the reset
-                ids.append(self.start_frame[i] if k < 0 else self.next_frame[i - self.pos_in_episode[i] + k])
-            frames = [apply_light(self.frames[f], int(self.frame_light[f]), int(self.frame_noise[f]), self.light)
-                      for f in ids]  # fmt: skip
-            rows.append(np.concatenate(frames))
-        return np.stack(rows)
+        back = np.arange(self.stack - 1, -1, -1)
+        pos = self.pos_in_episode[idx]
+        k = pos[:, None] + newest_offset - back[None, :]  # steps into the stored episode; < 0 = the reset frame
+        run0 = (idx - pos)[:, None]
+        ids = np.where(k < 0, self.start_frame[idx][:, None], self.next_frame[np.clip(run0 + k, 0, None)])
+        if self._lit is not None:
+            frames = self._lit[ids]
+        else:
+            frames = np.stack([
+                np.stack([apply_light(self.frames[f], int(self.frame_light[f]), int(self.frame_noise[f]), self.light)
+                          for f in row])
+                for row in ids
+            ])  # fmt: skip
+        b, s, c, h, w = frames.shape
+        return frames.reshape(b, s * c, h, w)
+
+    def episodes(self) -> np.ndarray:
+        """The episode id of every transition."""
+        return self.data["episode"]
 
     def batch(self, idx: np.ndarray | list[int]) -> dict[str, np.ndarray]:
         """Observations of s and s' and the transition fields for the given transition indices."""
@@ -86,3 +105,44 @@ class StoreDataset:
             "truncated": d["truncated"][idx],
             "episode": d["episode"][idx],
         }
+
+
+class Aggregate:
+    """Labelled transitions from several stores (demonstrations, HG-DAgger's takeover segments) as one dataset.
+
+    ``add(dataset, idx)`` appends the transitions ``idx`` of a :class:`StoreDataset`; episode ids are kept apart
+    per part, so a split by episode never mixes parts' episodes.
+    """
+
+    EPISODE_STRIDE = 10**9
+
+    def __init__(self) -> None:
+        self.parts: list[tuple[StoreDataset, np.ndarray]] = []
+        self._offsets = [0]
+
+    def add(self, dataset: StoreDataset, idx: np.ndarray) -> None:
+        self.parts.append((dataset, np.asarray(idx, dtype=np.int64)))
+        self._offsets.append(self._offsets[-1] + len(idx))
+
+    def __len__(self) -> int:
+        return self._offsets[-1]
+
+    def episodes(self) -> np.ndarray:
+        if not self.parts:
+            return np.zeros(0, np.int64)
+        return np.concatenate([
+            ds.episodes()[idx].astype(np.int64) + k * self.EPISODE_STRIDE for k, (ds, idx) in enumerate(self.parts)
+        ])  # fmt: skip
+
+    def batch(self, idx: np.ndarray | list[int]) -> dict[str, np.ndarray]:
+        """Like :meth:`StoreDataset.batch`, for global indices in the order given."""
+        idx = np.asarray(idx, dtype=np.int64)
+        part = np.searchsorted(np.asarray(self._offsets[1:]), idx, side="right")
+        pieces, order = [], []
+        for k in np.unique(part):
+            sel = np.nonzero(part == k)[0]
+            ds, local = self.parts[k]
+            pieces.append(ds.batch(local[idx[sel] - self._offsets[k]]))
+            order.append(sel)
+        inv = np.argsort(np.concatenate(order), kind="stable")
+        return {key: np.concatenate([p[key] for p in pieces])[inv] for key in pieces[0]}

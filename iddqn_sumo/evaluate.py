@@ -1,6 +1,7 @@
 """``python -m iddqn_sumo.evaluate SCENARIO --run RUN_DIR --episodes 100 --workers N``: the greedy policy's returns.
 
-Runs the trained Q1's greedy policy (no exploration, no human) for ``--episodes`` episodes, episode i seeded with
+Runs the trained policy greedily (iDDQN/DDQN: Q1; DQfD: its Q-network; BC/HG-DAgger: the policy
+network; no exploration, no human) for ``--episodes`` episodes, episode i seeded with
 ``seed_base + i`` (so the result does not depend on ``--workers``), in parallel subprocesses (libsumo holds one
 simulation per process). Writes ``RUN_DIR/eval/{scenario}/episodes.csv`` and ``summary.json`` with the mean and
 standard deviation of the episodic return (the paper's Table III), and success and crash rates. Evaluating on
@@ -33,14 +34,14 @@ def _evaluate_episodes(run_dir: str, scenario: str, checkpoint: str, seeds: list
     """Worker: greedy episodes for the given seeds, in this process's own SUMO."""
     import torch
 
-    from .agents.iddqn import IDDQNAgent
+    from .agents import build_agent
     from .env import DrivingEnv
     from .train import TrainConfig, load_checkpoint
 
     torch.set_num_threads(1)
     cfg = load_toml(TrainConfig, Path(run_dir) / "config.toml")
     state = load_checkpoint(Path(run_dir) / "checkpoints" / checkpoint)
-    agent = IDDQNAgent(cfg.env.obs.shape, 6, cfg.env.ego.n_actions, cfg.learner)
+    agent = build_agent(cfg)
     agent.load_state_dict(state["agent"])
     env = DrivingEnv(scenario, config=cfg.env)
     out = []

@@ -129,3 +129,63 @@ def iddqn_loss(
             for q in (q1, q2)
         )  # fmt: skip
     return loss, (target - q_comb).detach().abs()  # type: ignore[return-value]
+
+
+# --------------------------------------------------------------------------------------------------------------
+# DQfD (Hester et al. 2018)
+
+
+def double_q_target(reward: Tensor, discount: Tensor, q_next: Tensor, q_next_target: Tensor) -> Tensor:
+    """reward + discount * Q^-(s', argmax_a' Q(s', a')), shape (B,): Double DQN's target with a per-row discount.
+
+    ``discount`` is gamma (1-step) or gamma^m for an m-step return, and 0 where the return ended in a terminal
+    state (see :func:`n_step_returns`).
+    """
+    a_star = q_next.argmax(dim=1, keepdim=True)
+    return reward + discount * q_next_target.gather(1, a_star).squeeze(1)
+
+
+def n_step_returns(
+    rewards: Tensor, terminated: Tensor, ended: Tensor, valid: Tensor, gamma: float
+) -> tuple[Tensor, Tensor, Tensor]:
+    """n-step returns over windows of transitions (B, n), cut at the first episode end.
+
+    ``rewards[b, k]`` is the reward of the k-th transition from the sampled one (k = 0 is the sampled one);
+    ``terminated`` / ``ended`` (terminated or truncated) flag those transitions, ``valid`` says the transition
+    exists (False past the newest transition in the buffer). The window of row b holds the transitions
+    0..m_b-1, where m_b stops after the first ended transition or before the first invalid one.
+
+    Returns ``(G, discount, last)``: G = sum_{k < m} gamma^k r_k; discount = gamma^m, or 0 if the window ends in a
+    terminal state (no bootstrap; a truncated one bootstraps); ``last`` = m - 1, the index of the transition whose
+    s' is the bootstrap state.
+    """
+    n = rewards.shape[1]
+    dtype = rewards.dtype
+    # included[k]: transition k is valid and no transition before it ended the episode
+    ended_before = torch.cumsum(ended.to(torch.int64), dim=1) - ended.to(torch.int64)
+    included = valid.to(torch.bool) & (ended_before == 0) & (torch.cumprod(valid.to(torch.int64), dim=1) > 0)
+    powers = gamma ** torch.arange(n, dtype=dtype, device=rewards.device)
+    g = (rewards * powers * included.to(dtype)).sum(dim=1)
+    m = included.sum(dim=1)
+    last = (m - 1).clamp(min=0)
+    term_last = terminated.to(torch.bool).gather(1, last.unsqueeze(1)).squeeze(1)
+    discount = torch.where(term_last, torch.zeros_like(g), torch.as_tensor(gamma, dtype=dtype) ** m.to(dtype))
+    return g, discount, last
+
+
+def dqfd_margin_loss(q: Tensor, a_expert: Tensor, is_demo: Tensor, margin: float) -> Tensor:
+    """Per-row large-margin loss J_E = max_a [Q(s, a) + l(a_E, a)] - Q(s, a_E), shape (B,); 0 on agent rows.
+
+    l(a_E, a) = ``margin`` for a != a_E and 0 for a = a_E, so J_E >= 0 and it is 0 exactly when the expert's action
+    beats every other by at least the margin.
+    """
+    a_e = a_expert.clamp(min=0).long()
+    penalty = torch.full_like(q, margin)
+    penalty.scatter_(1, a_e.unsqueeze(1), 0.0)
+    j = (q + penalty).max(dim=1).values - q.gather(1, a_e.unsqueeze(1)).squeeze(1)
+    return torch.where(is_demo.to(torch.bool), j, torch.zeros_like(j))
+
+
+def l2_penalty(parameters: list[Tensor]) -> Tensor:
+    """sum of squared weights (DQfD's J_L2, weighted by lambda_3 by the caller)."""
+    return torch.stack([p.pow(2).sum() for p in parameters]).sum()

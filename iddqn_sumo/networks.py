@@ -42,6 +42,24 @@ class NetworkConfig:
         _check(self.dense > 0 and self.stream > 0, "network.dense and network.stream must be > 0")
 
 
+def _encoder(
+    image_shape: tuple[int, int, int], n_sensors: int, cfg: NetworkConfig
+) -> tuple[nn.Sequential, nn.Sequential, Tensor]:
+    """The shared encoder: conv stack (flattened) and the dense layer over conv features + scaled sensors."""
+    layers: list[nn.Module] = []
+    c_in = image_shape[0]
+    for c in cfg.channels:
+        layers += [nn.Conv2d(c_in, c, cfg.kernel, cfg.stride, padding=cfg.kernel // 2), nn.ReLU(inplace=True)]
+        c_in = c
+    convs = nn.Sequential(*layers, nn.Flatten())
+    with torch.no_grad():
+        n_flat = convs(torch.zeros(1, *image_shape)).shape[1]
+    dense = nn.Sequential(nn.Linear(n_flat + n_sensors, cfg.dense), nn.ReLU(inplace=True))
+    scale = torch.ones(n_sensors)
+    scale[: min(n_sensors, len(SENSOR_SCALE))] = torch.tensor(SENSOR_SCALE[:n_sensors])
+    return convs, dense, scale
+
+
 class DuelingQNetwork(nn.Module):
     """Q(s, .) for an observation ``{"image": (B, C, H, W) uint8, "sensors": (B, 6) float}``."""
 
@@ -50,21 +68,11 @@ class DuelingQNetwork(nn.Module):
     ) -> None:
         super().__init__()
         cfg = cfg or NetworkConfig()
-        layers: list[nn.Module] = []
-        c_in = image_shape[0]
-        for c in cfg.channels:
-            layers += [nn.Conv2d(c_in, c, cfg.kernel, cfg.stride, padding=cfg.kernel // 2), nn.ReLU(inplace=True)]
-            c_in = c
-        self.convs = nn.Sequential(*layers, nn.Flatten())
-        with torch.no_grad():
-            n_flat = self.convs(torch.zeros(1, *image_shape)).shape[1]
-        self.dense = nn.Sequential(nn.Linear(n_flat + n_sensors, cfg.dense), nn.ReLU(inplace=True))
+        self.convs, self.dense, scale = _encoder(image_shape, n_sensors, cfg)
         self.value = nn.Sequential(nn.Linear(cfg.dense, cfg.stream), nn.ReLU(inplace=True), nn.Linear(cfg.stream, 1))
         self.advantage = nn.Sequential(
             nn.Linear(cfg.dense, cfg.stream), nn.ReLU(inplace=True), nn.Linear(cfg.stream, n_actions)
         )
-        scale = torch.ones(n_sensors)
-        scale[: min(n_sensors, len(SENSOR_SCALE))] = torch.tensor(SENSOR_SCALE[:n_sensors])
         self.register_buffer("sensor_scale", scale)
 
     def features(self, image: Tensor, sensors: Tensor) -> Tensor:
@@ -78,3 +86,26 @@ class DuelingQNetwork(nn.Module):
         v = self.value(h)
         a = self.advantage(h)
         return v + a - a.mean(dim=1, keepdim=True)
+
+
+class PolicyNetwork(nn.Module):
+    """Action logits (B, n_actions) for behavioural cloning and HG-DAgger: the Q-network's encoder, a policy head.
+
+    Same conv stack, dense layer and sensor scaling as :class:`DuelingQNetwork`; the two dueling streams are
+    replaced by one head of the same hidden width (dense -> stream -> n_actions).
+    """
+
+    def __init__(
+        self, image_shape: tuple[int, int, int], n_sensors: int, n_actions: int, cfg: NetworkConfig | None = None
+    ) -> None:
+        super().__init__()
+        cfg = cfg or NetworkConfig()
+        self.convs, self.dense, scale = _encoder(image_shape, n_sensors, cfg)
+        self.head = nn.Sequential(
+            nn.Linear(cfg.dense, cfg.stream), nn.ReLU(inplace=True), nn.Linear(cfg.stream, n_actions)
+        )
+        self.register_buffer("sensor_scale", scale)
+
+    def forward(self, image: Tensor, sensors: Tensor) -> Tensor:
+        x = self.convs(image.float() / 255.0)
+        return self.head(self.dense(torch.cat([x, sensors.float() / self.sensor_scale], dim=1)))

@@ -121,6 +121,7 @@ class PrioritizedReplay:
         self.reward = np.zeros(n, np.float32)
         self.terminated = np.zeros(n, np.bool_)
         self.truncated = np.zeros(n, np.bool_)
+        self.tid = np.full(n, -1, np.int64)
         self.tree = SumMinTree(n)
         self.max_priority = 1.0
         self.frames_written = 0
@@ -187,6 +188,7 @@ class PrioritizedReplay:
         self.reward[i] = reward
         self.terminated[i] = terminated
         self.truncated[i] = truncated
+        self.tid[i] = self.added
         self._sensors = np.asarray(next_obs["sensors"], np.float32)
         self.tree.update(np.array([i]), np.array([self.max_priority**self.cfg.alpha]))
         self.added += 1
@@ -217,8 +219,8 @@ class PrioritizedReplay:
             out.append(self.frames[ids].reshape(len(idx), self.stack * c, h, w))
         return out[0], out[1]
 
-    def sample(self, batch: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
-        """A prioritised batch: arrays of the transitions plus ``index`` and importance ``weight``."""
+    def draw(self, batch: int, rng: np.random.Generator) -> np.ndarray:
+        """Slots of a prioritised, stratified draw of live transitions."""
         n = len(self)
         if n == 0:
             raise RuntimeError("cannot sample from an empty replay buffer")
@@ -229,17 +231,19 @@ class PrioritizedReplay:
             idx = np.minimum(self.tree.find(np.minimum(prefix, np.nextafter(total, 0))), n - 1)
             dead = ~self._alive(idx)
             if not dead.any():
-                break
+                return idx
             self.tree.update(idx[dead], np.zeros(int(dead.sum())))
-        else:
-            raise RuntimeError("replay: could not draw live transitions; raise replay.reset_frame_reserve")
-        p = self.tree.sum[idx + self.tree.size] / total
-        min_p = self.tree.min_positive / total
-        weight = (n * p) ** (-self.cfg.beta) / (n * min_p) ** (-self.cfg.beta)
+        raise RuntimeError("replay: could not draw live transitions; raise replay.reset_frame_reserve")
+
+    def priority(self, idx: np.ndarray) -> np.ndarray:
+        """The sampling priorities p^alpha of the given slots (as stored in the tree)."""
+        return self.tree.sum[np.asarray(idx, dtype=np.int64) + self.tree.size]
+
+    def gather(self, idx: np.ndarray) -> dict[str, np.ndarray]:
+        """The arrays of the transitions in slots ``idx`` (stacks rebuilt)."""
         s_img, s2_img = self.stacks(idx)
         return {
             "index": idx,
-            "weight": weight.astype(np.float32),
             "image": s_img,
             "sensors": self.sensors[idx],
             "next_image": s2_img,
@@ -252,8 +256,154 @@ class PrioritizedReplay:
             "truncated": self.truncated[idx],
         }
 
+    def sample(self, batch: int, rng: np.random.Generator) -> dict[str, np.ndarray]:
+        """A prioritised batch: arrays of the transitions plus ``index`` and importance ``weight``."""
+        n = len(self)
+        idx = self.draw(batch, rng)
+        total = self.tree.total
+        p = self.priority(idx) / total
+        min_p = self.tree.min_positive / total
+        weight = (n * p) ** (-self.cfg.beta) / (n * min_p) ** (-self.cfg.beta)
+        return {**self.gather(idx), "weight": weight.astype(np.float32)}
+
+    def window(self, idx: np.ndarray, n: int) -> dict[str, np.ndarray]:
+        """The n transitions starting at each slot, for n-step returns: (B, n) arrays and their slots.
+
+        ``valid[b, k]`` is True when slot ``idx[b] + k`` holds the k-th transition added after ``idx[b]`` (False
+        past the newest transition or where the ring has moved on); episode ends are left to the caller
+        (:func:`~iddqn_sumo.losses.n_step_returns` cuts at the first one).
+        """
+        idx = np.asarray(idx, dtype=np.int64)
+        k = np.arange(n)
+        slots = (idx[:, None] + k[None, :]) % self.cfg.capacity
+        valid = self.tid[slots] == self.tid[idx][:, None] + k[None, :]
+        return {
+            "slots": slots,
+            "reward": self.reward[slots],
+            "terminated": self.terminated[slots],
+            "ended": self.terminated[slots] | self.truncated[slots],
+            "valid": valid,
+        }
+
+    def next_observations(self, slots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Image stacks and sensors of s' of the transitions in ``slots``."""
+        slots = np.asarray(slots, dtype=np.int64)
+        return self.stacks(slots)[1], self.next_sensors[slots]
+
     def update_priorities(self, idx: np.ndarray, td_abs: np.ndarray) -> None:
         """Set priorities from |TD| of the sampled transitions."""
         p = np.asarray(td_abs, dtype=np.float64) + self.cfg.priority_eps
         self.max_priority = max(self.max_priority, float(p.max()))
         self.tree.update(np.asarray(idx), p**self.cfg.alpha)
+
+
+class DQfDReplay:
+    """DQfD's buffer: demonstrations kept permanently beside a ring of agent transitions, one prioritised draw.
+
+    Two :class:`PrioritizedReplay` parts: ``demo`` holds exactly the demonstrations (filled once, then frozen, so
+    they are never evicted) and ``agent`` the agent's own transitions. A batch is drawn from the union with
+    probability p_i / sum_j p_j over both parts, priorities p = (|TD| + eps)^alpha with eps = ``eps_demo`` on
+    demonstrations and ``eps_agent`` on agent data (Hester et al.'s priority bonuses), and importance weights over
+    the union. Each sampled row also carries its n-step return (cut at the episode end) and bootstrap state.
+    """
+
+    def __init__(
+        self, cfg: ReplayConfig, frame_shape: tuple[int, int, int], n_demos: int, n_demo_episodes: int,
+        eps_demo: float, eps_agent: float, n_step: int, gamma: float, stack: int = 4,
+    ) -> None:  # fmt: skip
+        from dataclasses import replace
+
+        self.cfg = cfg
+        self.n_step = n_step
+        self.gamma = gamma
+        demo_cfg = replace(cfg, capacity=max(n_demos, 2), priority_eps=eps_demo,
+                           reset_frame_reserve=max(8, n_demo_episodes + 8))  # fmt: skip
+        self.demo = PrioritizedReplay(demo_cfg, frame_shape, stack=stack)
+        self.agent = PrioritizedReplay(replace(cfg, priority_eps=eps_agent), frame_shape, stack=stack)
+        self.frozen = False
+
+    def freeze_demos(self) -> None:
+        """After the demonstrations are in: no more writes to the demonstration part."""
+        self.frozen = True
+
+    # the env loop writes agent transitions
+    def start_episode(self, obs: dict[str, np.ndarray]) -> None:
+        self.agent.start_episode(obs)
+
+    def add(self, *args: object, **kwargs: object) -> int:
+        return self.agent.add(*args, **kwargs)  # type: ignore[arg-type]
+
+    def add_demo(self, *args: object, **kwargs: object) -> int:
+        if self.frozen:
+            raise RuntimeError("the demonstrations are frozen")
+        if self.demo.added >= self.demo.cfg.capacity:
+            raise RuntimeError("more demonstrations than the demonstration part holds")
+        return self.demo.add(*args, **kwargs)  # type: ignore[arg-type]
+
+    def __len__(self) -> int:
+        return len(self.demo) + len(self.agent)
+
+    @property
+    def max_priority(self) -> float:
+        return self.agent.max_priority
+
+    @max_priority.setter
+    def max_priority(self, value: float) -> None:
+        self.agent.max_priority = value
+
+    def sample(self, batch: int, rng: np.random.Generator, demo_only: bool = False) -> dict[str, np.ndarray]:
+        """A batch over the union (or the demonstrations alone) with ``is_demo``, ``weight`` and n-step fields."""
+        import torch
+
+        from .losses import n_step_returns
+
+        parts = [self.demo] if demo_only or len(self.agent) == 0 else [self.demo, self.agent]
+        for _ in range(16):
+            totals = [p.tree.total if len(p) else 0.0 for p in parts]
+            total = float(sum(totals))
+            bounds = np.linspace(0.0, total, batch + 1)
+            u = np.minimum(rng.uniform(bounds[:-1], bounds[1:]), np.nextafter(total, 0))
+            in_demo = u < totals[0]
+            idx_d = np.minimum(self.demo.tree.find(u[in_demo]), len(self.demo) - 1) if in_demo.any() else None
+            idx_a = None
+            if len(parts) == 2 and (~in_demo).any():
+                idx_a = np.minimum(self.agent.tree.find(u[~in_demo] - totals[0]), len(self.agent) - 1)
+                dead = ~self.agent._alive(idx_a)
+                if dead.any():
+                    self.agent.tree.update(idx_a[dead], np.zeros(int(dead.sum())))
+                    continue
+            break
+        else:
+            raise RuntimeError("replay: could not draw live transitions; raise replay.reset_frame_reserve")
+        rows, prio, demo_flag = [], [], []
+        for part, idx, flag in ((self.demo, idx_d, True), (self.agent, idx_a, False)):
+            if idx is None or len(idx) == 0:
+                continue
+            b = part.gather(idx)
+            w = part.window(idx, self.n_step)
+            g, disc, last = n_step_returns(
+                torch.from_numpy(w["reward"]), torch.from_numpy(w["terminated"]), torch.from_numpy(w["ended"]),
+                torch.from_numpy(w["valid"]), self.gamma,
+            )  # fmt: skip
+            last_slots = w["slots"][np.arange(len(idx)), last.numpy()]
+            b["n_next_image"], b["n_next_sensors"] = part.next_observations(last_slots)
+            b["n_reward"], b["n_discount"] = g.numpy().astype(np.float32), disc.numpy().astype(np.float32)
+            rows.append(b)
+            prio.append(part.priority(idx))
+            demo_flag.append(np.full(len(idx), flag))
+        out = {k: np.concatenate([r[k] for r in rows]) for k in rows[0]}
+        n = sum(len(p) for p in parts)
+        p = np.concatenate(prio) / total
+        min_p = min(pt.tree.min_positive for pt in parts if len(pt)) / total
+        out["weight"] = ((n * p) ** (-self.cfg.beta) / (n * min_p) ** (-self.cfg.beta)).astype(np.float32)
+        out["is_demo"] = np.concatenate(demo_flag)
+        return out
+
+    def update_priorities(self, idx: np.ndarray, is_demo: np.ndarray, td_abs: np.ndarray) -> None:
+        """New priorities from |TD| for a batch from :meth:`sample` (each part adds its own bonus)."""
+        is_demo = np.asarray(is_demo, dtype=bool)
+        td_abs = np.asarray(td_abs)
+        if is_demo.any():
+            self.demo.update_priorities(np.asarray(idx)[is_demo], td_abs[is_demo])
+        if (~is_demo).any():
+            self.agent.update_priorities(np.asarray(idx)[~is_demo], td_abs[~is_demo])

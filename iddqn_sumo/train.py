@@ -23,7 +23,9 @@ import argparse
 import csv
 import datetime as dt
 import io
+import json
 import math
+import shutil
 import signal
 import sys
 import time
@@ -36,23 +38,46 @@ import torch
 
 from human_oracle.scripted import DriverConfig, ScriptedDriver
 
-from .agents.iddqn import IDDQNAgent, IDDQNConfig
+from .agents import build_agent
+from .agents.bc import BCConfig
+from .agents.dqfd import DQfDConfig
+from .agents.hg_dagger import HGDAggerConfig
+from .agents.iddqn import IDDQNConfig
 from .cli import run_cli
-from .config import EnvConfig, ObsConfig, TrafficConfig, _check, atomic_write_bytes, load_toml, merge, save_toml
+from .config import (
+    EnvConfig,
+    LightConfig,
+    ObsConfig,
+    TrafficConfig,
+    _check,
+    atomic_write_bytes,
+    load_toml,
+    merge,
+    save_toml,
+)
+from .dataset import StoreDataset
 from .env import DrivingEnv
 from .errors import ConfigError
 from .networks import NetworkConfig
-from .replay import PrioritizedReplay, ReplayConfig
+from .observation import apply_light
+from .replay import DQfDReplay, PrioritizedReplay, ReplayConfig
 from .schedules import EpsilonConfig, InterventionConfig, LambdaConfig, epsilon, intervention_index, lambda_h
 from .store import StoreWriter, chunk_paths, read_store, truncate_after
 
-METHODS = ("iddqn", "ddqn")
+METHODS = ("iddqn", "ddqn", "dqfd", "bc", "hg-dagger")
+RL_METHODS = ("iddqn", "ddqn", "dqfd")
+"""Methods trained by the env loop of Algorithm 1 (the others by :mod:`~iddqn_sumo.imitation`)."""
+DEMO_METHODS = ("dqfd", "bc", "hg-dagger")
+"""Methods that learn from expert demonstrations."""
 EPISODE_FIELDS = (
     "episode", "env_step", "return", "length", "success", "crashed", "crash_kind", "truncation_reason",
-    "human_steps", "interventions_used", "epsilon", "lambda_h", "mean_loss", "light",
+    "human_steps", "interventions_used", "epsilon", "lambda_h", "mean_loss", "light", "data_steps",
 )  # fmt: skip
 TIMING_FIELDS = ("episode", "env_step", "wall_s")
+PRETRAIN_FIELDS = ("update", "loss", "j_dq", "j_n", "j_e", "j_l2")
 TB_LOSS_EVERY = 50
+DEMO_SEED_OFFSET = 10_000
+"""Demonstrations recorded by a run start at seed ``seed + DEMO_SEED_OFFSET`` (apart from its own episodes)."""
 """Updates between two loss points in TensorBoard."""
 
 
@@ -63,11 +88,11 @@ class TrainConfig:
     scenario: str = "residential"
     """Scenario name or path of a .net.xml."""
     method: str = "iddqn"
-    """'iddqn' or 'ddqn' (lambda_h = 0, no interventions)."""
+    """'iddqn', 'ddqn' (lambda_h = 0, no interventions), 'dqfd', 'bc' or 'hg-dagger' (docs/methods.md)."""
     seed: int = 0
     """Seed of the env, the agent's exploration, the replay sampling and the network initialisation."""
     total_steps: int = 100_000
-    """Env steps to train for (steps)."""
+    """Env steps to train for (steps); bc and hg-dagger end after their fit / iterations instead."""
     learning_starts: int = 1_000
     """Env steps before the first update (steps)."""
     checkpoint_every: int = 10_000
@@ -88,11 +113,24 @@ class TrainConfig:
     """When the human takes over."""
     driver: DriverConfig = field(default_factory=DriverConfig)
     """The scripted human."""
+    demos: str = ""
+    """Demonstrations folder (python -m human_oracle.demonstrate); '' = record n_demos into RUN/demos/ first."""
+    n_demos: int = 15_000
+    """Expert transitions recorded when ``demos`` is empty (the paper: 15,000) (1)."""
+    rollout_episodes: int = 10
+    """Greedy episodes bc drives after fitting, its learning-curve points (1)."""
+    bc: BCConfig = field(default_factory=BCConfig)
+    """Behavioural cloning (bc, and hg-dagger's learner)."""
+    hg_dagger: HGDAggerConfig = field(default_factory=HGDAggerConfig)
+    """HG-DAgger's iterations and expert gate."""
+    dqfd: DQfDConfig = field(default_factory=DQfDConfig)
+    """DQfD."""
 
     def __post_init__(self) -> None:
         _check(self.method in METHODS, f"unknown method {self.method!r}; choose one of {', '.join(METHODS)}")
         _check(self.total_steps >= 1 and self.learning_starts >= 0, "total_steps must be >= 1, learning_starts >= 0")
         _check(self.checkpoint_every >= 1 and self.store_chunk >= 1, "checkpoint_every and store_chunk must be >= 1")
+        _check(self.n_demos >= 2 and self.rollout_episodes >= 0, "n_demos must be >= 2, rollout_episodes >= 0")
 
     @classmethod
     def preset(cls, name: str) -> TrainConfig:
@@ -102,9 +140,15 @@ class TrainConfig:
         if name == "fast":
             return cls(env=EnvConfig.fast())
         if name == "tiny":
+            small = NetworkConfig(channels=(8, 16, 32), dense=64, stream=32)
             return cls(
                 env=replace(EnvConfig.tiny(), traffic=TrafficConfig(n_vehicles=5)),
-                learner=IDDQNConfig(network=NetworkConfig(channels=(8, 16, 32), dense=64, stream=32)),
+                learner=IDDQNConfig(network=small),
+                bc=BCConfig(network=small, lr=1e-3, epochs=15),
+                dqfd=DQfDConfig(network=small, pretrain_updates=200),
+                hg_dagger=HGDAggerConfig(iterations=2, samples_per_iteration=150, max_steps_per_iteration=2_000),
+                n_demos=2_000,
+                rollout_episodes=2,
                 replay=ReplayConfig(capacity=5_000, reset_frame_reserve=1_024),
                 learning_starts=100,
                 checkpoint_every=1_000,
@@ -171,6 +215,82 @@ def run_dir_name(cfg: TrainConfig, root: Path) -> Path:
     return run
 
 
+def replay_from_store(
+    data: dict[str, np.ndarray], light: LightConfig, start_episode: Any, add: Any, first: int = 0
+) -> None:
+    """Feed the store's transitions from row ``first`` on to a replay buffer, frames as the agent saw them.
+
+    The store keeps clean frames and each frame's light and noise index; they are re-applied here
+    (:func:`~iddqn_sumo.observation.apply_light`), so a refilled buffer holds exactly what one filled online would.
+    """
+    n = len(data["env_step"])
+    resets = {int(e): i for i, e in enumerate(data["reset_episode"])}
+    current = -1
+
+    def lit(kind: str, j: int) -> np.ndarray:
+        if kind == "reset":
+            return apply_light(data["reset_frame"][j], int(data["reset_light"][j]), int(data["reset_noise_index"][j]),
+                               light)  # fmt: skip
+        return apply_light(data["frame"][j], int(data["light"][j]), int(data["noise_index"][j]), light)
+
+    for i in range(first, n):
+        ep = int(data["episode"][i])
+        if ep != current:
+            if int(data["step"][i]) != 1 and i == first:
+                # the window starts inside an episode: use the frame before it as that episode's start
+                j = i - 1 if i > 0 else i
+                img, sens = lit("step", j), data["sensors"][j]
+            else:
+                r = resets[ep]
+                img, sens = lit("reset", r), data["reset_sensors"][r]
+            start_episode({"image": img, "sensors": sens})
+            current = ep
+        add(
+            int(data["a_agent"][i]), int(data["a_human"][i]), bool(data["intervened"][i]), float(data["reward"][i]),
+            {"image": lit("step", i), "sensors": data["sensors"][i]},
+            bool(data["terminated"][i]), bool(data["truncated"][i]),
+        )  # fmt: skip
+        if data["terminated"][i] or data["truncated"][i]:
+            current = -1
+
+
+DEMOS_DONE = "demos.json"
+"""Written (atomically) into a demonstrations folder recorded by a run once it is complete."""
+
+
+def ensure_demonstrations(cfg: TrainConfig, run_dir: Path, env: DrivingEnv, human: Any) -> StoreDataset:
+    """The run's demonstrations: ``cfg.demos`` if given, else ``RUN/demos/`` (recorded now if not complete)."""
+    if cfg.demos:
+        folder = Path(cfg.demos)
+        if not (folder / "store").is_dir() or not chunk_paths(folder / "store"):
+            raise ConfigError(
+                f"demonstrations {folder} have no store/ chunks; record them with "
+                "'python -m human_oracle.demonstrate SCENARIO --steps 15000 --out DIR'"
+            )
+    else:
+        folder = run_dir / "demos"
+        if not (folder / DEMOS_DONE).is_file():
+            if folder.exists():  # a run killed while recording: start the recording again
+                shutil.rmtree(folder)
+            from human_oracle.demonstrate import record_demonstrations
+
+            episodes, successes = record_demonstrations(
+                env, human, folder / "store", cfg.n_demos, seed=cfg.seed + DEMO_SEED_OFFSET,
+                store_chunk=cfg.store_chunk, progress=sys.stderr.isatty(),
+            )  # fmt: skip
+            atomic_write_bytes(
+                folder / DEMOS_DONE,
+                json.dumps({"transitions": cfg.n_demos, "episodes": episodes, "successes": successes}).encode(),
+            )
+    data = StoreDataset(folder / "store", light=cfg.env.light, stack=cfg.env.obs.frames)
+    if data.data["frame"].shape[-2:] != (cfg.env.obs.height_px, cfg.env.obs.width_px):
+        raise ConfigError(
+            f"demonstrations {folder} have frames of {data.data['frame'].shape[-2:]} px, this run's preset needs "
+            f"{(cfg.env.obs.height_px, cfg.env.obs.width_px)}; record them with the same --preset"
+        )
+    return data
+
+
 # --------------------------------------------------------------------------------------------------------------
 # the loop
 
@@ -186,10 +306,9 @@ class Trainer:
             (run_dir / sub).mkdir(parents=True, exist_ok=True)
         self.env = DrivingEnv(cfg.scenario, config=cfg.env)
         obs_cfg: ObsConfig = cfg.env.obs
-        frame_shape = (ObsConfig.channels_per_frame, obs_cfg.height_px, obs_cfg.width_px)
+        self.frame_shape = frame_shape = (ObsConfig.channels_per_frame, obs_cfg.height_px, obs_cfg.width_px)
         torch.manual_seed(cfg.seed)
-        self.agent = IDDQNAgent(obs_cfg.shape, 6, cfg.env.ego.n_actions, cfg.learner)
-        self.replay = PrioritizedReplay(cfg.replay, frame_shape, stack=obs_cfg.frames)
+        self.agent = build_agent(cfg)
         self.human = human or ScriptedDriver(
             cfg.driver, ego=cfg.env.ego, obs=obs_cfg, step_length_s=cfg.env.sim.step_length_s
         )
@@ -200,6 +319,19 @@ class Trainer:
         self.episode = 0
         self.interventions_used = 0
         self.human_steps_total = 0
+        self.pretrained = False
+        self.demos: StoreDataset | None = None
+        if cfg.method == "dqfd":
+            self.demos = ensure_demonstrations(cfg, run_dir, self.env, self.human)
+            d = self.demos.data
+            self.replay: PrioritizedReplay | DQfDReplay = DQfDReplay(
+                cfg.replay, frame_shape, len(self.demos), len(d["reset_episode"]), cfg.dqfd.eps_demo,
+                cfg.dqfd.eps_agent, cfg.dqfd.n_step, cfg.dqfd.gamma, stack=obs_cfg.frames,
+            )  # fmt: skip
+            replay_from_store(d, cfg.env.light, self.replay.demo.start_episode, self.replay.add_demo)
+            self.replay.freeze_demos()
+        else:
+            self.replay = PrioritizedReplay(cfg.replay, frame_shape, stack=obs_cfg.frames)
         if resume:
             self._resume()
         self.store = StoreWriter(run_dir / "store", frame_shape, cfg.store_chunk)
@@ -219,6 +351,7 @@ class Trainer:
             "env_rng": self.env.np_random.bit_generator.state,
             "torch_rng": torch.get_rng_state(),
             "max_priority": float(self.replay.max_priority),
+            "pretrained": bool(self.pretrained),
         }
 
     def checkpoint(self) -> None:
@@ -254,35 +387,13 @@ class Trainer:
         _csv_truncate(self.dir / "metrics" / "episodes.csv", EPISODE_FIELDS, self.step)
         _csv_truncate(self.dir / "metrics" / "timing.csv", TIMING_FIELDS, self.step)
         self.replay.max_priority = float(state["max_priority"])
+        self.pretrained = bool(state.get("pretrained", False))
 
     def _refill_replay(self, data: dict[str, np.ndarray]) -> None:
         """Put the store's last ``capacity`` transitions back into the replay buffer (priorities restart at max)."""
         n = len(data["env_step"])
-        first = max(0, n - self.cfg.replay.capacity)
-        resets = {int(e): i for i, e in enumerate(data["reset_episode"])}
-        current = -1
-        c = ObsConfig.channels_per_frame
-        for i in range(first, n):
-            ep = int(data["episode"][i])
-            if ep != current:
-                if int(data["step"][i]) != 1 and i == first:
-                    # the window starts inside an episode: use the frame before it as that episode's start
-                    j = i - 1
-                    img, sens = (
-                        (data["frame"][j], data["sensors"][j]) if j >= 0 else (data["frame"][i], data["sensors"][i])
-                    )
-                else:
-                    r = resets[ep]
-                    img, sens = data["reset_frame"][r], data["reset_sensors"][r]
-                self.replay.start_episode({"image": img.reshape(c, *img.shape[-2:]), "sensors": sens})
-                current = ep
-            self.replay.add(
-                int(data["a_agent"][i]), int(data["a_human"][i]), bool(data["intervened"][i]), float(data["reward"][i]),
-                {"image": data["frame"][i], "sensors": data["sensors"][i]},
-                bool(data["terminated"][i]), bool(data["truncated"][i]),
-            )  # fmt: skip
-            if data["terminated"][i] or data["truncated"][i]:
-                current = -1
+        replay_from_store(data, self.cfg.env.light, self.replay.start_episode, self.replay.add,
+                          first=max(0, n - self.cfg.replay.capacity))  # fmt: skip
 
     # loop ---------------------------------------------------------------------------------------------------------
 
@@ -308,6 +419,8 @@ class Trainer:
         tb = SummaryWriter(str(self.dir / "tb"), purge_step=self.step if self.step > 0 else None)
         t0 = time.perf_counter()
         try:
+            if cfg.method == "dqfd" and not self.pretrained:
+                self._pretrain(tb, progress)
             obs, info = self._start_episode()
             ep_return, ep_len, ep_human, losses = 0.0, 0, 0, []
             # a run resumed inside an intervention window must not count that intervention twice
@@ -317,7 +430,7 @@ class Trainer:
             while self.step < cfg.total_steps and not self._stop:
                 if max_wall_s is not None and self.step % 100 == 0 and time.perf_counter() - t0 > max_wall_s:
                     break
-                eps = epsilon(self.step, cfg.epsilon)
+                eps = cfg.dqfd.epsilon if cfg.method == "dqfd" else epsilon(self.step, cfg.epsilon)
                 lam = lambda_h(self.step, cfg.lambda_h) if cfg.method == "iddqn" else 0.0
                 k = intervention_index(self.step, cfg.interventions) if cfg.method == "iddqn" else -1
                 if k >= 0 and k != in_window:
@@ -342,13 +455,9 @@ class Trainer:
                 ep_len += 1
                 ep_human += int(intervened)
                 self.human_steps_total += int(intervened)
-                if self.step > cfg.learning_starts and self.step % cfg.learner.update_every == 0:
-                    batch = self.replay.sample(cfg.learner.batch_size, self.replay_rng)
-                    loss, prio = self.agent.update(batch, lam)
-                    self.replay.update_priorities(batch["index"], prio)
+                if self._update_due():
+                    loss = self._learn(lam, tb)
                     losses.append(loss)
-                    if self.agent.updates % TB_LOSS_EVERY == 0:
-                        tb.add_scalar("train/loss", loss, self.step)
                 obs = next_obs
                 if terminated or truncated:
                     _csv_append(
@@ -358,7 +467,8 @@ class Trainer:
                          "crash_kind": info["crash_kind"], "truncation_reason": info["truncation_reason"],
                          "human_steps": ep_human, "interventions_used": self.interventions_used,
                          "epsilon": f"{eps:.6f}", "lambda_h": f"{lam:.6f}",
-                         "mean_loss": f"{np.mean(losses):.6f}" if losses else "", "light": info["light"]},
+                         "mean_loss": f"{np.mean(losses):.6f}" if losses else "", "light": info["light"],
+                         "data_steps": self.step + (len(self.demos) if self.demos is not None else 0)},
                     )  # fmt: skip
                     _csv_append(
                         self.dir / "metrics" / "timing.csv", TIMING_FIELDS,
@@ -390,6 +500,54 @@ class Trainer:
             self.env.close()
         return self.dir
 
+    def _update_due(self) -> bool:
+        cfg = self.cfg
+        if cfg.method == "dqfd":  # pre-trained: updates from the first step on
+            return self.step % cfg.dqfd.update_every == 0
+        return self.step > cfg.learning_starts and self.step % cfg.learner.update_every == 0
+
+    def _learn(self, lam: float, tb: Any) -> float:
+        """One update of the method's agent on a prioritised batch; new priorities back to the buffer."""
+        if isinstance(self.replay, DQfDReplay):
+            batch = self.replay.sample(self.cfg.dqfd.batch_size, self.replay_rng)
+            loss, prio, parts = self.agent.update(batch)
+            self.replay.update_priorities(batch["index"], batch["is_demo"], prio)
+        else:
+            batch = self.replay.sample(self.cfg.learner.batch_size, self.replay_rng)
+            loss, prio = self.agent.update(batch, lam)
+            self.replay.update_priorities(batch["index"], prio)
+            parts = {}
+        if self.agent.updates % TB_LOSS_EVERY == 0:
+            tb.add_scalar("train/loss", loss, self.step)
+            for key, value in parts.items():
+                tb.add_scalar(f"train/{key}", value, self.step)
+        return loss
+
+    def _pretrain(self, tb: Any, progress: bool) -> None:
+        """DQfD's pre-training: ``pretrain_updates`` updates on the demonstrations alone, then a checkpoint."""
+        from tqdm import tqdm
+
+        assert isinstance(self.replay, DQfDReplay)
+        cfg = self.cfg.dqfd
+        rows = []
+        for u in tqdm(range(cfg.pretrain_updates), desc="pre-training", disable=not progress, file=sys.stderr,
+                      mininterval=1.0):  # fmt: skip
+            if self._stop:
+                return
+            batch = self.replay.sample(cfg.batch_size, self.replay_rng, demo_only=True)
+            loss, prio, parts = self.agent.update(batch)
+            self.replay.update_priorities(batch["index"], batch["is_demo"], prio)
+            rows.append({"loss": loss, **parts})
+            if (u + 1) % 100 == 0 or u + 1 == cfg.pretrain_updates:
+                mean = {k: float(np.mean([r[k] for r in rows])) for k in rows[0]}
+                _csv_append(self.dir / "metrics" / "pretrain.csv", PRETRAIN_FIELDS,
+                            {"update": u + 1, **{k: f"{v:.6f}" for k, v in mean.items()}})  # fmt: skip
+                for key, value in mean.items():
+                    tb.add_scalar(f"pretrain/{key}", value, u + 1)
+                rows = []
+        self.pretrained = True
+        self.checkpoint()
+
     def _on_sigint(self, signum: int, frame: Any) -> None:
         print("\ninterrupted: writing a checkpoint, then exiting", file=sys.stderr)
         self._stop = True
@@ -402,7 +560,8 @@ class Trainer:
 def make_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m iddqn_sumo.train", description=__doc__.splitlines()[0])
     p.add_argument("scenario", nargs="?", default="residential", help="residential, coastal or a .net.xml path")
-    p.add_argument("--method", choices=METHODS, default=None, help="iddqn (default) or ddqn")
+    p.add_argument("--method", choices=METHODS, default=None, help="iddqn (default), ddqn, dqfd, bc or hg-dagger")
+    p.add_argument("--demos", default=None, help="demonstrations folder for dqfd/bc/hg-dagger (default: record)")
     p.add_argument("--lambda-h", default=None, help="decay (default), or a constant in [0, 1]")
     p.add_argument("--seed", type=int, default=None, help="seed (default 0)")
     p.add_argument("--steps", type=int, default=None, help="total env steps (default 100000)")
@@ -421,7 +580,7 @@ def make_parser() -> argparse.ArgumentParser:
 def config_from_args(args: argparse.Namespace) -> TrainConfig:
     cfg = load_toml(TrainConfig, args.config) if args.config is not None else TrainConfig.preset(args.preset)
     over: dict[str, Any] = {"scenario": args.scenario}
-    for flag, key in (("method", "method"), ("seed", "seed"), ("steps", "total_steps")):
+    for flag, key in (("method", "method"), ("seed", "seed"), ("steps", "total_steps"), ("demos", "demos")):
         if getattr(args, flag) is not None:
             over[key] = getattr(args, flag)
     inter = {k: getattr(args, f) for f, k in (("h_freq", "h_freq"), ("h_steps", "h_steps"), ("h_limit", "h_limit"))
@@ -442,6 +601,15 @@ def config_from_args(args: argparse.Namespace) -> TrainConfig:
     return merge(cfg, over)
 
 
+def make_trainer(cfg: TrainConfig, run_dir: Path, resume: bool = False, human: Any | None = None) -> Any:
+    """The trainer of the config's method: the env loop of Algorithm 1, or the imitation loop for bc/hg-dagger."""
+    if cfg.method in RL_METHODS:
+        return Trainer(cfg, run_dir, resume=resume, human=human)
+    from .imitation import ImitationTrainer
+
+    return ImitationTrainer(cfg, run_dir, resume=resume, human=human)
+
+
 def main_command(args: argparse.Namespace) -> int:
     if args.resume is not None:
         run = args.resume
@@ -451,7 +619,7 @@ def main_command(args: argparse.Namespace) -> int:
         if args.steps is not None:
             cfg = replace(cfg, total_steps=args.steps)
             save_toml(cfg, run / "config.toml")
-        trainer = Trainer(cfg, run, resume=True)
+        trainer = make_trainer(cfg, run, resume=True)
     else:
         cfg = config_from_args(args)
         from .scenario import resolve
@@ -460,7 +628,7 @@ def main_command(args: argparse.Namespace) -> int:
         run = run_dir_name(cfg, args.out)
         run.mkdir(parents=True)
         save_toml(cfg, run / "config.toml")
-        trainer = Trainer(cfg, run)
+        trainer = make_trainer(cfg, run)
     out = trainer.run(progress=not args.no_progress)
     print(f"run folder: {out} ({trainer.step} env steps, {trainer.episode} episodes)")
     return 0

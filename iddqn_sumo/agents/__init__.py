@@ -1,5 +1,29 @@
-"""Learning agents, one module per algorithm whose update reads top to bottom."""
+"""Learning agents, one module per algorithm whose update reads top to bottom.
 
+``iddqn`` (also ``ddqn``: lambda_h = 0, no interventions), ``dqfd``, ``bc`` and ``hg_dagger`` (which retrains the
+BC learner). Every agent has ``greedy(obs) -> int``, ``act(obs, epsilon, rng) -> int`` and ``state_dict`` /
+``load_state_dict`` (checkpoints load with ``weights_only=True``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .bc import BCAgent, BCConfig
+from .dqfd import DQfDAgent, DQfDConfig
 from .iddqn import IDDQNAgent, IDDQNConfig
 
-__all__ = ["IDDQNAgent", "IDDQNConfig"]
+
+def build_agent(cfg: Any, n_sensors: int = 6) -> Any:
+    """The agent of a :class:`~iddqn_sumo.train.TrainConfig`'s method, freshly initialised."""
+    shape, n_actions = cfg.env.obs.shape, cfg.env.ego.n_actions
+    if cfg.method in ("iddqn", "ddqn"):
+        return IDDQNAgent(shape, n_sensors, n_actions, cfg.learner)
+    if cfg.method == "dqfd":
+        return DQfDAgent(shape, n_sensors, n_actions, cfg.dqfd)
+    if cfg.method in ("bc", "hg-dagger"):
+        return BCAgent(shape, n_sensors, n_actions, cfg.bc)
+    raise ValueError(f"unknown method {cfg.method!r}")
+
+
+__all__ = ["BCAgent", "BCConfig", "DQfDAgent", "DQfDConfig", "IDDQNAgent", "IDDQNConfig", "build_agent"]
