@@ -9,8 +9,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from iddqn_sumo.agents.bc import BCConfig
-from iddqn_sumo.agents.dqfd import DQfDConfig
 from iddqn_sumo.agents.hg_dagger import HGDAggerConfig
 from iddqn_sumo.config import save_toml
 from iddqn_sumo.evaluate import evaluate

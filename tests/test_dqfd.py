@@ -82,8 +82,16 @@ def test_demonstrations_are_never_evicted_and_carry_n_step_returns() -> None:
     b = buf.sample(64, rng, demo_only=True)
     assert b["is_demo"].all()
     # hand-worked 4-step returns with gamma 0.5 (episode A ends at its 3rd transition)
-    expected = {0: (1 + 1 + 0.75, 0.0), 1: (2 + 1.5, 0.0), 2: (3.0, 0.0), 3: (10 + 5.5 + 3 + 1.625, 0.0625),
-                4: (11 + 6 + 3.25 + 1.75, 0.0625), 5: (12 + 6.5 + 3.5, 0.125), 6: (13 + 7, 0.25), 7: (14, 0.5)}
+    expected = {
+        0: (1 + 1 + 0.75, 0.0),
+        1: (2 + 1.5, 0.0),
+        2: (3.0, 0.0),
+        3: (10 + 5.5 + 3 + 1.625, 0.0625),
+        4: (11 + 6 + 3.25 + 1.75, 0.0625),
+        5: (12 + 6.5 + 3.5, 0.125),
+        6: (13 + 7, 0.25),
+        7: (14, 0.5),
+    }
     for i, g, d in zip(b["index"], b["n_reward"], b["n_discount"], strict=True):
         assert (g, d) == pytest.approx(expected[int(i)]), i
     # the bootstrap state of demo 3 (episode B's first, s' frame 6) is the s' of its 4th transition (demo 6): 9
