@@ -8,8 +8,10 @@ A state is **unsafe** (``risk_reason`` returns a non-empty reason) when any of:
 
 * ``lateral``: the car is more than ``max_lateral_error_m`` from the route's centre line;
 * ``heading``: its heading differs from the route's by more than ``max_heading_error_deg``;
-* ``offroad_ahead``: at constant heading error and speed, it would pass ``offroad_lateral_m`` within
-  ``horizon_s`` (an imminent off-road);
+* ``offroad_ahead``: holding its current steering angle and speed (a circular arc of curvature
+  tan(steer) / wheelbase), it would be more than ``offroad_lateral_m`` from the route ahead
+  (``info['route_ahead']``) within ``horizon_s`` (an imminent off-road); without a route in ``info``, the
+  straight-line prediction lateral + speed * t * sin(heading error) is used;
 * ``obstacle``: an obstacle inside the car's corridor ahead (half-width ``corridor_half_width_m``) would be
   reached within ``ttc_s`` at the current closing speed.
 
@@ -53,6 +55,8 @@ class GateConfig:
     """Shortest takeover (steps)."""
     ego_half_length_m: float = 2.25
     """Half the ego's length, subtracted from obstacle distances (m)."""
+    wheelbase_m: float = 2.7
+    """Wheelbase of the ego, for the curvature of its predicted arc (m)."""
 
     def __post_init__(self) -> None:
         _check(
@@ -91,6 +95,37 @@ def time_to_collision(info: dict[str, Any], cfg: GateConfig) -> float:
     return float(ttc.min())
 
 
+def _distance_to_polyline(points: np.ndarray, line: np.ndarray) -> np.ndarray:
+    """Distance of each point (P, 2) to a polyline (L, 2)."""
+    a, b = line[:-1], line[1:]
+    ab = b - a
+    t = np.clip(((points[:, None, :] - a[None]) * ab[None]).sum(-1) / np.maximum((ab**2).sum(-1), 1e-9), 0.0, 1.0)
+    closest = a[None] + t[..., None] * ab[None]
+    return np.sqrt(((points[:, None, :] - closest) ** 2).sum(-1)).min(axis=1)
+
+
+def predicted_offset(info: dict[str, Any], cfg: GateConfig, n: int = 5) -> float:
+    """Largest distance from the route over the next ``horizon_s`` if the car holds its steering and speed (m)."""
+    speed = float(info.get("speed_kmh", 0.0)) / 3.6
+    route = info.get("route_ahead")
+    t = np.linspace(cfg.horizon_s / n, cfg.horizon_s, n)
+    if route is None or len(route) < 2:
+        lat = float(info["lateral_error_m"])
+        return float(np.abs(lat + speed * t * math.sin(float(info["heading_error_rad"]))).max())
+    kappa = math.tan(math.radians(float(info.get("steer_deg", 0.0)))) / cfg.wheelbase_m
+    d = speed * t
+    if abs(kappa) < 1e-6:
+        pts = np.stack([d, np.zeros_like(d)], axis=1)
+    else:
+        pts = np.stack([np.sin(kappa * d) / kappa, (1.0 - np.cos(kappa * d)) / kappa], axis=1)
+    # the route from the car's nearest route point (lateral error to its right/left) through the points ahead
+    lat = float(info["lateral_error_m"])
+    head = float(info["heading_error_rad"])
+    here = np.array([[-lat * math.sin(head), -lat * math.cos(head)]])
+    line = np.concatenate([here, np.asarray(route, dtype=np.float64)])
+    return float(_distance_to_polyline(pts, line).max())
+
+
 def risk_reason(info: dict[str, Any], cfg: GateConfig) -> str:
     """Why the state is unsafe ('lateral', 'heading', 'offroad_ahead', 'obstacle'), or '' when it is safe."""
     lat = float(info["lateral_error_m"])
@@ -99,8 +134,7 @@ def risk_reason(info: dict[str, Any], cfg: GateConfig) -> str:
         return "lateral"
     if abs(math.degrees(head)) > cfg.max_heading_error_deg:
         return "heading"
-    speed = float(info.get("speed_kmh", 0.0)) / 3.6
-    if abs(lat + speed * cfg.horizon_s * math.sin(head)) > cfg.offroad_lateral_m:
+    if predicted_offset(info, cfg) > cfg.offroad_lateral_m:
         return "offroad_ahead"
     if time_to_collision(info, cfg) < cfg.ttc_s:
         return "obstacle"

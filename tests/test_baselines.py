@@ -115,3 +115,33 @@ def test_ddqn_is_iddqn_without_the_human(tmp_path: Path) -> None:
     assert not data["intervened"].any() and (data["a_human"] == -1).all()
     assert all(float(r["lambda_h"]) == 0.0 for r in _rows(run / "metrics" / "episodes.csv"))
     assert np.isfinite([float(r["return"]) for r in _rows(run / "metrics" / "episodes.csv")]).all()
+
+
+def test_bc_agrees_with_the_expert_on_held_out_demonstration_states(tmp_path: Path) -> None:
+    """Acceptance: BC on 6,000 scripted demonstrations (tiny preset) picks the expert's action on >= 80 % of
+    held-out states (blocks of 200 consecutive transitions never seen in training). Copying the previous action
+    scores ~76 % on these demonstrations, always driving straight ~55 %."""
+    from human_oracle.demonstrate import record_demonstrations
+    from human_oracle.scripted import ScriptedDriver
+    from iddqn_sumo.agents.bc import BCAgent
+    from iddqn_sumo.dataset import Aggregate, StoreDataset
+    from iddqn_sumo.env import DrivingEnv
+
+    cfg = TrainConfig.preset("tiny")
+    env = DrivingEnv("residential", config=cfg.env)
+    try:
+        human = ScriptedDriver(cfg.driver, ego=cfg.env.ego, obs=cfg.env.obs, step_length_s=cfg.env.sim.step_length_s)
+        record_demonstrations(env, human, tmp_path / "store", 6_000, seed=0, progress=False)
+    finally:
+        env.close()
+    data = StoreDataset(tmp_path / "store", light=cfg.env.light)
+    data.lit_frames()
+    agg = Aggregate()
+    agg.add(data, np.arange(len(data)))
+    import torch
+
+    torch.manual_seed(0)
+    agent = BCAgent(cfg.env.obs.shape, 6, cfg.env.ego.n_actions, replace(cfg.bc, epochs=30, patience=5))
+    result = agent.fit(agg, np.random.default_rng(0))
+    assert result["val_size"] >= 400
+    assert result["val_accuracy"] >= 0.80, result["history"]

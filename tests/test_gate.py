@@ -66,3 +66,17 @@ def test_hysteresis_and_budget() -> None:
 def test_bad_thresholds() -> None:
     with pytest.raises(ConfigError, match="hand_back_lateral_m"):
         GateConfig(hand_back_lateral_m=2.0)
+
+
+def test_offroad_prediction_follows_the_steering_arc_along_the_route_ahead() -> None:
+    cfg = GateConfig()
+    straight = np.stack([2.0 * np.arange(1, 21), np.zeros(20)], axis=1)
+    ok = {**info(speed_kmh=36), "route_ahead": straight, "steer_deg": 0.0}
+    assert risk_reason(ok, cfg) == ""
+    # hard left on a straight road: after 1 s at 10 m/s the arc of curvature tan(20 deg) / 2.7 m is ~6 m off
+    assert risk_reason({**ok, "steer_deg": 20.0}, cfg) == "offroad_ahead"
+    # the same steering on a road that curves with that curvature is safe
+    kappa = math.tan(math.radians(20.0)) / 2.7
+    s = 2.0 * np.arange(1, 21)
+    curve = np.stack([np.sin(kappa * s) / kappa, (1 - np.cos(kappa * s)) / kappa], axis=1)
+    assert risk_reason({**ok, "steer_deg": 20.0, "route_ahead": curve}, cfg) == ""
