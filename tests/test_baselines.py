@@ -145,3 +145,18 @@ def test_bc_agrees_with_the_expert_on_held_out_demonstration_states(tmp_path: Pa
     result = agent.fit(agg, np.random.default_rng(0))
     assert result["val_size"] >= 400
     assert result["val_accuracy"] >= 0.80, result["history"]
+
+
+def test_hg_dagger_resumes_after_its_last_completed_fit(demos: Path, tmp_path: Path) -> None:
+    cfg = _cfg("hg-dagger", demos)
+    one = replace(cfg, hg_dagger=replace(cfg.hg_dagger, iterations=1))
+    run = _run(one, tmp_path / "run")
+    assert len(_rows(run / "metrics" / "iterations.csv")) == 2
+    save_toml(cfg, run / "config.toml")  # ask for one more iteration
+    make_trainer(cfg, run, resume=True).run(progress=False)
+    it = _rows(run / "metrics" / "iterations.csv")
+    assert [int(r["iteration"]) for r in it] == [0, 1, 2]
+    assert int(it[2]["aggregate_size"]) == int(it[1]["aggregate_size"]) + int(it[2]["expert_steps"])
+    data = read_store(run / "store")
+    assert data["env_step"].tolist() == list(range(1, int(it[2]["env_step"]) + 1))
+    assert len(set(data["reset_episode"].tolist())) == len(data["reset_episode"])
