@@ -258,15 +258,21 @@ DEMOS_DONE = "demos.json"
 """Written (atomically) into a demonstrations folder recorded by a run once it is complete."""
 
 
+def check_demos(path: str | Path) -> Path:
+    """A demonstrations folder that has store chunks, or a one-line error saying how to record one."""
+    folder = Path(path)
+    if not (folder / "store").is_dir() or not chunk_paths(folder / "store"):
+        raise ConfigError(
+            f"demonstrations {folder} have no store/ chunks; record them with "
+            "'python -m human_oracle.demonstrate SCENARIO --steps 15000 --out DIR'"
+        )
+    return folder
+
+
 def ensure_demonstrations(cfg: TrainConfig, run_dir: Path, env: DrivingEnv, human: Any) -> StoreDataset:
     """The run's demonstrations: ``cfg.demos`` if given, else ``RUN/demos/`` (recorded now if not complete)."""
     if cfg.demos:
-        folder = Path(cfg.demos)
-        if not (folder / "store").is_dir() or not chunk_paths(folder / "store"):
-            raise ConfigError(
-                f"demonstrations {folder} have no store/ chunks; record them with "
-                "'python -m human_oracle.demonstrate SCENARIO --steps 15000 --out DIR'"
-            )
+        folder = check_demos(cfg.demos)
     else:
         folder = run_dir / "demos"
         if not (folder / DEMOS_DONE).is_file():
@@ -625,6 +631,8 @@ def main_command(args: argparse.Namespace) -> int:
         from .scenario import resolve
 
         resolve(cfg.scenario)  # unknown scenario: fail before creating anything
+        if cfg.demos:
+            check_demos(cfg.demos)
         run = run_dir_name(cfg, args.out)
         run.mkdir(parents=True)
         save_toml(cfg, run / "config.toml")

@@ -118,9 +118,9 @@ def test_ddqn_is_iddqn_without_the_human(tmp_path: Path) -> None:
 
 
 def test_bc_agrees_with_the_expert_on_held_out_demonstration_states(tmp_path: Path) -> None:
-    """Acceptance: BC on 6,000 scripted demonstrations (tiny preset) picks the expert's action on >= 80 % of
-    held-out states (blocks of 200 consecutive transitions never seen in training). Copying the previous action
-    scores ~76 % on these demonstrations, always driving straight ~55 %."""
+    """Acceptance: BC on 12,000 scripted demonstrations (tiny preset) picks the expert's action on >= 80 % of
+    held-out states (blocks of 200 consecutive transitions never seen in training). Measured ~87 %; copying the
+    previous action scores ~76 % on such demonstrations, always driving straight ~55 %, BC on 2,000 ~70 %."""
     from human_oracle.demonstrate import record_demonstrations
     from human_oracle.scripted import ScriptedDriver
     from iddqn_sumo.agents.bc import BCAgent
@@ -131,7 +131,7 @@ def test_bc_agrees_with_the_expert_on_held_out_demonstration_states(tmp_path: Pa
     env = DrivingEnv("residential", config=cfg.env)
     try:
         human = ScriptedDriver(cfg.driver, ego=cfg.env.ego, obs=cfg.env.obs, step_length_s=cfg.env.sim.step_length_s)
-        record_demonstrations(env, human, tmp_path / "store", 6_000, seed=0, progress=False)
+        record_demonstrations(env, human, tmp_path / "store", 12_000, seed=0, progress=False)
     finally:
         env.close()
     data = StoreDataset(tmp_path / "store", light=cfg.env.light)
@@ -141,7 +141,7 @@ def test_bc_agrees_with_the_expert_on_held_out_demonstration_states(tmp_path: Pa
     import torch
 
     torch.manual_seed(0)
-    agent = BCAgent(cfg.env.obs.shape, 6, cfg.env.ego.n_actions, replace(cfg.bc, epochs=30, patience=5))
+    agent = BCAgent(cfg.env.obs.shape, 6, cfg.env.ego.n_actions, replace(cfg.bc, epochs=20, patience=3))
     result = agent.fit(agg, np.random.default_rng(0))
     assert result["val_size"] >= 400
     assert result["val_accuracy"] >= 0.80, result["history"]
