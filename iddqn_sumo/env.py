@@ -31,9 +31,15 @@ from the episode seed, and every random choice of the env comes from a generator
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
+import shutil
+import tempfile
+import weakref
 from collections import deque
-from dataclasses import replace
+from collections.abc import Iterator
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +72,18 @@ CRASH_CHECK_RADIUS_M = 8.0
 KIND_VEHICLE, KIND_PARKED, KIND_ANIMAL = 1, 2, 3
 KIND_NAMES = {KIND_VEHICLE: "vehicle", KIND_PARKED: "parked_car", KIND_ANIMAL: "animal"}
 START_OFFSET_M = 5.0
+
+
+@dataclass(frozen=True)
+class EnvSnapshot:
+    """Everything needed to put a :class:`DrivingEnv` back where it was (see :meth:`DrivingEnv.snapshot`)."""
+
+    sumo_state: Path
+    """SUMO's own state file (``simulation.saveState``)."""
+    sim: dict[str, Any]
+    """The Python side of :class:`~iddqn_sumo.sim.SumoSim` (vehicle ids, holds, the ego's speed, ...)."""
+    env: dict[str, Any]
+    """The env's own attributes (ego dynamics, frames, route index, counters, generators, obstacle tables, ...)."""
 
 
 class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
@@ -141,6 +159,8 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         self._episode_seed = 0
         self._light_index = 0
         self._done = True
+        self._fork_dir: Path | None = None
+        self._fork_count = 0
 
     # ----------------------------------------------------------------------------------------------------------
     # gymnasium API
@@ -267,7 +287,76 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
 
     def close(self) -> None:
         self.sim.close()
+        if self._fork_dir is not None:
+            shutil.rmtree(self._fork_dir, ignore_errors=True)
+            self._fork_dir = None
         super().close()
+
+    # ----------------------------------------------------------------------------------------------------------
+    # forking (true counterfactual rollouts)
+
+    def snapshot(self) -> EnvSnapshot:
+        """Save the whole state of the running episode: SUMO's (``saveState``) and every Python-side piece.
+
+        After :meth:`restore` the env continues bit-identically to one that never forked (same observations,
+        rewards and infos for the same actions; tested), whatever was stepped in between.
+        """
+        if self.ego is None or self.route is None:
+            raise RuntimeError("snapshot() needs a running episode; call reset() first")
+        if self._fork_dir is None:
+            base = "/dev/shm" if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK) else None
+            self._fork_dir = Path(tempfile.mkdtemp(prefix="iddqn_fork_", dir=base))
+            weakref.finalize(self, shutil.rmtree, self._fork_dir, True)
+        self._fork_count += 1
+        path = self._fork_dir / f"state_{self._fork_count}.xml"
+        sim_state = self.sim.save_state(path)
+        ras = self.rasterizer
+        env_state = {
+            "ego": self.ego.copy(), "frames": list(self._frames), "rng": self._rng.bit_generator.state,
+            "np_random": self.np_random.bit_generator.state, "steer_buffer": list(self._steer_buffer),
+            "bg": self._bg.copy(), "ob_boxes": self._ob_boxes.copy(), "ob_vel": self._ob_vel.copy(),
+            "ob_kind": self._ob_kind.copy(), "ob_d2": self._ob_d2.copy(), "route_index": self._route_index,
+            "return": self._return, "steps": self._steps, "episode_seed": self._episode_seed,
+            "light_index": self._light_index, "done": self._done, "animals": self.animals.state(),
+            "route": self.route, "parked": self._parked.copy(), "last_clean": ras.last_clean.copy(),
+            "last_noise_index": ras.last_noise_index, "ras_light": ras.light_index,
+        }  # fmt: skip
+        return EnvSnapshot(path, sim_state, env_state)
+
+    def restore(self, snap: EnvSnapshot) -> None:
+        """Go back to ``snap`` (from :meth:`snapshot` in this episode); may be called more than once."""
+        e = snap.env
+        self.sim.load_state(snap.sumo_state, snap.sim)
+        self.ego = e["ego"].copy()
+        self._frames.clear()
+        self._frames.extend(e["frames"])
+        self._rng.bit_generator.state = e["rng"]
+        self.np_random.bit_generator.state = e["np_random"]
+        self._steer_buffer.clear()
+        self._steer_buffer.extend(e["steer_buffer"])
+        self._bg, self._ob_boxes, self._ob_vel = e["bg"].copy(), e["ob_boxes"].copy(), e["ob_vel"].copy()
+        self._ob_kind, self._ob_d2 = e["ob_kind"].copy(), e["ob_d2"].copy()
+        self._route_index, self._return, self._steps = e["route_index"], e["return"], e["steps"]
+        self._episode_seed, self._light_index, self._done = e["episode_seed"], e["light_index"], e["done"]
+        self.animals.set_state(e["animals"])
+        self.route, self._parked = e["route"], e["parked"].copy()
+        ras = self.rasterizer
+        ras.set_light(e["ras_light"])
+        ras.last_clean, ras.last_noise_index = e["last_clean"].copy(), e["last_noise_index"]
+
+    def discard(self, snap: EnvSnapshot) -> None:
+        """Delete the state file of a snapshot that will not be restored again."""
+        snap.sumo_state.unlink(missing_ok=True)
+
+    @contextlib.contextmanager
+    def fork(self) -> Iterator[EnvSnapshot]:
+        """``with env.fork(): env.step(...)`` - step freely inside, the env is back where it was afterwards."""
+        snap = self.snapshot()
+        try:
+            yield snap
+        finally:
+            self.restore(snap)
+            self.discard(snap)
 
     # ----------------------------------------------------------------------------------------------------------
     # pieces of the template

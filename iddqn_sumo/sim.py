@@ -65,6 +65,9 @@ class SumoSim:
         self.bg_lane_pos: list[float] = []
         self._n_added = 0
         self._episode = 0
+        self._seed = 0
+        self._added: dict[str, tuple[str, float, float]] = {}
+        """route id, depart position and speed factor of each background vehicle added this episode (for forks)"""
 
     # ----------------------------------------------------------------------------------------------------------
     # lifecycle
@@ -82,6 +85,8 @@ class SumoSim:
             "--no-warnings", "true",
             "--duration-log.disable", "true",
             "--seed", str(int(seed) % (2**31 - 1)),
+            "--save-state.precision", "17",
+            "--save-state.rng", "true",
             *self.cfg.extra_args,
         ]  # fmt: skip
 
@@ -106,6 +111,7 @@ class SumoSim:
                 binary = "sumo-gui" if self.cfg.gui else "sumo"
                 exe = shutil.which(binary) or binary
                 self._sumo.start([exe, *self._args(seed)])
+                self._seed = int(seed)
                 self._running = True
                 _OWNER = self
                 self._routes = set()
@@ -121,6 +127,7 @@ class SumoSim:
         self._held = set()
         self._episode += 1
         self._n_added = 0
+        self._added = {}
 
     def _define_types(self) -> None:
         s = self._sumo
@@ -208,6 +215,7 @@ class SumoSim:
         c = s.constants
         s.vehicle.subscribe(vid, [c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED, c.VAR_ROAD_ID, c.VAR_LANEPOSITION])
         self._bg_ids.append(vid)
+        self._added[vid] = (rid, depart_pos_m, speed_factor)
         return vid
 
     def background_count(self) -> int:
@@ -265,9 +273,63 @@ class SumoSim:
             s.vehicle.setSpeed(vid, 0.0)
         self._held = set(vids)
 
-    # state forking (for true counterfactual rollouts in later work)
-    def save_state(self, path: Path) -> None:
-        self._sumo.simulation.saveState(str(path))
+    # state forking (true counterfactual rollouts, :meth:`DrivingEnv.snapshot`)
+    def save_state(self, path: Path) -> dict[str, Any]:
+        """Write SUMO's state to ``path`` and return this object's Python-side state (for :meth:`load_state`).
 
-    def load_state(self, path: Path) -> None:
-        self._sumo.simulation.loadState(str(path))
+        SUMO is started with ``--save-state.precision 17`` and ``--save-state.rng`` so that a loaded state continues
+        bit-identically (the default of 2 decimals would round every position).
+        """
+        self._sumo.simulation.saveState(str(path))
+        return {
+            "pending": list(self._sumo.simulation.getPendingVehicles()),
+            "bg_ids": list(self._bg_ids), "held": set(self._held), "bg_on_net": list(self.bg_on_net),
+            "bg_roads": list(self.bg_roads), "bg_lane_pos": list(self.bg_lane_pos), "n_added": self._n_added,
+            "ego_speed": self._ego_speed, "episode": self._episode,
+        }  # fmt: skip
+
+    def load_state(self, path: Path, state: dict[str, Any]) -> None:
+        """Go back to a state written by :meth:`save_state`, including what SUMO's state file does not hold.
+
+        ``loadState`` re-creates the vehicles but not their TraCI settings: variable subscriptions, the ego's speed
+        and lane-change modes, its persistent ``setSpeed`` and the holds of :meth:`hold` are applied again here.
+        Routes added after the save stay known to SUMO, so the route registry is re-read from SUMO. Vehicles that
+        were waiting for insertion are not in SUMO's state file; they are added again, in their original order.
+        """
+        s = self._sumo
+        # a fresh network, then the state: ``loadState`` into the running network leaves lanes that were emptied
+        # by it marked active, and a vehicle entering such a lane later never moves again (measured on SUMO 1.28)
+        s.simulation.load([*self._args(self._seed), "--load-state", str(path)])
+        known = set(s.vehicle.getIDList()) | set(s.simulation.getPendingVehicles())
+        for vid in state["pending"]:
+            if vid not in known and vid in self._added:
+                rid, pos, factor = self._added[vid]
+                with contextlib.suppress(s.TraCIException):  # loaded but never queued for insertion again
+                    s.vehicle.remove(vid)
+                s.vehicle.add(
+                    vid, rid, typeID=BG_TYPE, depart="now", departLane="best", departPos=f"{pos:.2f}",
+                    departSpeed="desired",
+                )  # fmt: skip
+                s.vehicle.setSpeedFactor(vid, factor)
+                known.add(vid)
+        self._bg_ids = list(state["bg_ids"])
+        self._held = set(state["held"])
+        self.bg_on_net = list(state["bg_on_net"])
+        self.bg_roads = list(state["bg_roads"])
+        self.bg_lane_pos = list(state["bg_lane_pos"])
+        self._n_added = int(state["n_added"])
+        self._episode = int(state["episode"])
+        self._routes = {r for r in s.route.getIDList() if r.startswith("r_")}
+        c = s.constants
+        for vid in self._bg_ids:
+            if vid in known:
+                s.vehicle.subscribe(vid, [c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED, c.VAR_ROAD_ID, c.VAR_LANEPOSITION])
+        if EGO_ID in known:
+            s.vehicle.setSpeedMode(EGO_ID, 0)
+            s.vehicle.setLaneChangeMode(EGO_ID, 0)
+        self._ego_speed = float(state["ego_speed"])
+        if EGO_ID in known and self._ego_speed >= 0:
+            s.vehicle.setSpeed(EGO_ID, self._ego_speed)
+        for vid in self._held:
+            if vid in known:
+                s.vehicle.setSpeed(vid, 0.0)

@@ -1,0 +1,81 @@
+"""Forking the simulation for true counterfactual rollouts: after a rollout and a restore, the env continues
+bit-identically to one that never forked (same seed, same actions), libsumo."""
+
+from __future__ import annotations
+
+import hashlib
+from typing import Any
+
+import numpy as np
+import pytest
+
+from iddqn_sumo.config import EnvConfig
+from iddqn_sumo.env import DrivingEnv
+
+pytestmark = pytest.mark.sumo
+
+
+def _key(
+    env: DrivingEnv, obs: dict[str, np.ndarray], r: float, term: bool, trunc: bool, info: dict[str, Any]
+) -> tuple[Any, ...]:
+    """The step's observation hash, reward, flags and info, and every SUMO vehicle's lane, position and speed
+    (traffic out of sight diverges long before it shows in an observation)."""
+    h = hashlib.sha256(obs["image"].tobytes() + obs["sensors"].tobytes())
+    flat = sorted((k, v.tobytes() if isinstance(v, np.ndarray) else v) for k, v in info.items())
+    v = env.sim._sumo.vehicle
+    traffic = [(i.rsplit("_", 1)[-1], v.getLaneID(i), v.getLanePosition(i), v.getSpeed(i)) for i in v.getIDList()]
+    return h.hexdigest(), r, term, trunc, repr(flat), repr(traffic)
+
+
+def _episode(env: DrivingEnv, seed: int, actions: list[int], forks: set[int]) -> tuple[list[Any], list[Any]]:
+    """Steps of one episode; before each step in ``forks``, 4 counterfactual steps inside a fork."""
+    obs, info = env.reset(seed=seed)
+    out, forked = [_key(env, obs, 0.0, False, False, info)], []
+    for t, a in enumerate(actions):
+        if t in forks:
+            with env.fork():
+                for j in range(4):
+                    res = env.step((a + 9 * (j + 1)) % 33)  # a different, wilder policy
+                    forked.append(_key(env, *res))
+                    if res[2] or res[3]:
+                        break
+        res = env.step(a)
+        out.append(_key(env, *res))
+        if res[2] or res[3]:
+            break
+    return out, forked
+
+
+def test_fork_and_restore_is_bit_identical_to_never_forking() -> None:
+    env = DrivingEnv("residential", config=EnvConfig.tiny())
+    rng = np.random.default_rng(1)
+    actions = [int(np.clip(16 + rng.integers(-2, 3), 0, 32)) for _ in range(400)]
+    try:
+        for seed in (5, 8):
+            plain, _ = _episode(env, seed, actions, set())
+            forked, cf = _episode(env, seed, actions, set(range(3, 400, 3)))
+            assert len(plain) > 60  # long enough for traffic to pass junctions, insertions to wait, crashes to fork
+            assert forked == plain, next(i for i, (a, b) in enumerate(zip(forked, plain, strict=False)) if a != b)
+            assert any(k[2] for k in cf)  # some counterfactual rollouts crashed (and were undone)
+            assert set(cf) - set(plain)  # the counterfactual steps really went elsewhere
+    finally:
+        env.close()
+
+
+def test_restore_twice_and_snapshot_outside_an_episode() -> None:
+    env = DrivingEnv("residential", config=EnvConfig.tiny())
+    try:
+        with pytest.raises(RuntimeError, match="reset"):
+            env.snapshot()
+        env.reset(seed=3)
+        for _ in range(5):
+            env.step(16)
+        snap = env.snapshot()
+        runs = []
+        for _ in range(2):
+            env.restore(snap)
+            runs.append([_key(env, *env.step(a)) for a in (14, 18, 16)])
+        env.discard(snap)
+        assert runs[0] == runs[1] and not snap.sumo_state.exists()
+    finally:
+        env.close()
