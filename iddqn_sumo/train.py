@@ -40,6 +40,7 @@ from .agents.iddqn import IDDQNAgent, IDDQNConfig
 from .cli import run_cli
 from .config import EnvConfig, ObsConfig, TrafficConfig, _check, atomic_write_bytes, load_toml, merge, save_toml
 from .env import DrivingEnv
+from .epm.truth import CounterfactualConfig, TruthRecorder
 from .errors import ConfigError
 from .networks import NetworkConfig
 from .replay import PrioritizedReplay, ReplayConfig
@@ -88,6 +89,8 @@ class TrainConfig:
     """When the human takes over."""
     driver: DriverConfig = field(default_factory=DriverConfig)
     """The scripted human."""
+    counterfactual: CounterfactualConfig = field(default_factory=CounterfactualConfig)
+    """True counterfactual rollouts at intervention steps (iddqn only; ``iddqn_sumo/epm/truth.py``)."""
 
     def __post_init__(self) -> None:
         _check(self.method in METHODS, f"unknown method {self.method!r}; choose one of {', '.join(METHODS)}")
@@ -203,6 +206,7 @@ class Trainer:
         if resume:
             self._resume()
         self.store = StoreWriter(run_dir / "store", frame_shape, cfg.store_chunk)
+        self.truth = TruthRecorder.for_run(cfg.counterfactual, cfg.method, run_dir, self.step)
         self._stop = False
 
     # checkpoints ------------------------------------------------------------------------------------------------
@@ -223,6 +227,8 @@ class Trainer:
 
     def checkpoint(self) -> None:
         self.store.flush()
+        if self.truth is not None:
+            self.truth.flush()
         state = self.state()
         save_checkpoint(self.dir / "checkpoints" / "latest.pt", state)
         if self.step % self.cfg.checkpoint_every == 0:
@@ -325,6 +331,8 @@ class Trainer:
                     self.human.reset()
                 in_window = k
                 a_agent = self.agent.act(obs, eps, self.act_rng)
+                if k >= 0 and self.truth is not None:  # fork before the human acts: what the agent alone would do
+                    self.truth.record(self.env, self.agent, obs, a_agent, self.episode, self.step + 1)
                 if k >= 0:
                     a_human = int(self.human.act(obs, info))
                     action, intervened = a_human, True

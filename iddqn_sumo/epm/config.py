@@ -1,0 +1,158 @@
+"""Configuration of the EPM: the predictive model, the crash classifier and the offline evaluation.
+
+Defaults are the paper's Table "Common Hyperparameters for Predictive and Classifier Models": Nadam, learning
+rates 2e-4 (predictive) and 5e-4 (classifier), batch 64, dropout 0.4, Mish, Gaussian input noise 0.1, geometric
+(rotation, zoom) and noise augmentations, evaluation horizon N = 4. What the paper does not give (network sizes,
+epochs, augmentation magnitudes, the SSIM window) is ours; ``fast`` and ``tiny`` shrink networks and epochs for
+CPUs and tests. Departures are listed in ``docs/paper-fidelity.md``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from ..config import ConfigError, _check
+
+
+@dataclass(frozen=True)
+class AugmentConfig:
+    """Geometric and noise augmentations, applied jointly to the input and target images of a training sample."""
+
+    enabled: bool = True
+    """Augment training batches (never evaluation batches)."""
+    rotation_deg: float = 5.0
+    """Largest random rotation about the image centre (deg)."""
+    zoom: float = 0.05
+    """Largest random relative zoom in or out (1)."""
+    pixel_noise: float = 0.02
+    """Standard deviation of the Gaussian pixel noise added to input images in [0, 1] (1)."""
+
+    def __post_init__(self) -> None:
+        _check(0 <= self.rotation_deg <= 45, "augment.rotation_deg must lie in [0, 45]")
+        _check(0 <= self.zoom < 0.5 and self.pixel_noise >= 0, "augment: need 0 <= zoom < 0.5, pixel_noise >= 0")
+
+
+@dataclass(frozen=True)
+class PredictiveConfig:
+    """The predictive model O(s, a) -> (s', r) and its training."""
+
+    lr: float = 2e-4
+    """Nadam learning rate (1)."""
+    batch_size: int = 64
+    """Transitions per step (1)."""
+    epochs: int = 30
+    """Passes over the training transitions (1)."""
+    dropout: float = 0.4
+    """Dropout rate at the bottleneck and in the heads (1)."""
+    input_noise: float = 0.1
+    """Standard deviation of the Gaussian noise layer on the input image in [0, 1], training only (1)."""
+    channels: tuple[int, int, int] = (32, 64, 128)
+    """Filters of the three stride-2 encoder stages (the decoder mirrors them) (1)."""
+    ssim_weight: float = 1.0
+    """Weight of the SSIM loss 1 - SSIM(predicted, true next frame) (1)."""
+    mae_weight: float = 1.0
+    """Weight of the frame MAE (1)."""
+    reward_weight: float = 1.0
+    """Weight of the reward MAE (1)."""
+    sensor_weight: float = 0.5
+    """Weight of the MAE of the next sensors, divided by their physical scales (1)."""
+    ssim_window: int = 11
+    """Side of the Gaussian SSIM window (odd; at most the image height) (px)."""
+    augment: AugmentConfig = field(default_factory=AugmentConfig)
+    """Augmentations."""
+
+    def __post_init__(self) -> None:
+        _check(self.lr > 0 and self.batch_size >= 1 and self.epochs >= 1, "predictive: need lr > 0, batch, epochs >= 1")
+        _check(0 <= self.dropout < 1 and self.input_noise >= 0, "predictive: need 0 <= dropout < 1, input_noise >= 0")
+        _check(all(c > 0 for c in self.channels), "predictive.channels must be > 0")
+        _check(self.ssim_window >= 3 and self.ssim_window % 2 == 1, "predictive.ssim_window must be odd and >= 3")
+        _check(min(self.ssim_weight, self.mae_weight, self.reward_weight, self.sensor_weight) >= 0, "weights >= 0")
+
+
+@dataclass(frozen=True)
+class ClassifierConfig:
+    """The crash classifier C(s, s') -> P(crash) and its training."""
+
+    lr: float = 5e-4
+    """Nadam learning rate (1)."""
+    batch_size: int = 64
+    """Transitions per step (1)."""
+    epochs: int = 30
+    """Passes over the training transitions (1)."""
+    dropout: float = 0.4
+    """Dropout rate before the dense layers (1)."""
+    input_noise: float = 0.1
+    """Standard deviation of the Gaussian noise layer on the input images in [0, 1], training only (1)."""
+    channels: tuple[int, int, int, int] = (32, 64, 128, 128)
+    """Filters of the four stride-2 conv layers (1)."""
+    threshold: float = 0.5
+    """P(crash) above which a transition counts as a crash (1)."""
+    balance: bool = True
+    """Weight the crash class by n_no_crash / n_crash in the binary cross-entropy (crashes are rare)."""
+    augment: AugmentConfig = field(default_factory=AugmentConfig)
+    """Augmentations."""
+
+    def __post_init__(self) -> None:
+        _check(self.lr > 0 and self.batch_size >= 1 and self.epochs >= 1, "classifier: need lr > 0, batch, epochs >= 1")
+        _check(0 <= self.dropout < 1 and self.input_noise >= 0, "classifier: need 0 <= dropout < 1, input_noise >= 0")
+        _check(all(c > 0 for c in self.channels), "classifier.channels must be > 0")
+        _check(0 < self.threshold < 1, "classifier.threshold must lie in (0, 1)")
+
+
+@dataclass(frozen=True)
+class EPMConfig:
+    """Everything the EPM commands use."""
+
+    predictive: PredictiveConfig = field(default_factory=PredictiveConfig)
+    """The predictive model."""
+    classifier: ClassifierConfig = field(default_factory=ClassifierConfig)
+    """The crash classifier."""
+    horizon: int = 4
+    """Evaluation horizon N of Algorithm 2 (steps)."""
+    val_fraction: float = 0.2
+    """Fraction of the training stores' episodes held out for the 'training env' column (1)."""
+    seed: int = 0
+    """Seed of the episode split, the initialisation, the batches, the augmentations and the noise of rollouts."""
+    max_transitions: int = 200_000
+    """Most transitions loaded per store, the newest kept (1)."""
+    bootstrap: int = 200
+    """Bootstrap resamples of evaluation episodes for the +- of the EPM table (1)."""
+    gallery: int = 8
+    """Most disagreement strips per kind in the gallery (1)."""
+    ties_agree: bool = True
+    """Count sum_r_human == sum_r_agent as agreement (the intervention did no harm)."""
+
+    def __post_init__(self) -> None:
+        _check(1 <= self.horizon <= 64, "epm.horizon must lie in [1, 64]")
+        _check(0 < self.val_fraction < 1, "epm.val_fraction must lie in (0, 1)")
+        _check(self.max_transitions >= 1 and self.bootstrap >= 1 and self.gallery >= 0, "epm: counts must be >= 1")
+
+    @classmethod
+    def paper(cls) -> EPMConfig:
+        return cls()
+
+    @classmethod
+    def fast(cls) -> EPMConfig:
+        """CPU default: narrower networks, 10 epochs."""
+        return cls(
+            predictive=PredictiveConfig(channels=(16, 32, 64), epochs=10),
+            classifier=ClassifierConfig(channels=(16, 32, 64, 64), epochs=10),
+        )
+
+    @classmethod
+    def tiny(cls) -> EPMConfig:
+        """Tests: small networks, few epochs at a 10x learning rate on batches of 16, a 7 px SSIM window for
+        32 x 64 rasters."""
+        return cls(
+            predictive=PredictiveConfig(channels=(8, 16, 32), epochs=8, ssim_window=7, lr=2e-3, batch_size=16),
+            classifier=ClassifierConfig(channels=(8, 16, 16, 16), epochs=4, lr=5e-3, batch_size=16),
+            bootstrap=20,
+            gallery=3,
+        )
+
+    @classmethod
+    def preset(cls, name: str) -> EPMConfig:
+        presets = {"paper": cls.paper, "fast": cls.fast, "tiny": cls.tiny}
+        if name not in presets:
+            raise ConfigError(f"unknown EPM preset {name!r}; choose one of {', '.join(presets)}")
+        return presets[name]()

@@ -1,0 +1,175 @@
+"""Algorithm 2 of the paper inside the learned models, and its comparison with the true counterfactuals.
+
+For every intervention transition i of a store (I(s_i) = 1), starting from s_i and the agent's recorded action
+a_agent_i, the predictive model O gives (s'_sim, r_sim); if the crash classifier C(s_sim, s'_sim) says crash,
+sum_r_agent = -1 and the rollout stops, else r_sim is added, s_sim becomes s'_sim (the paper's pseudo-code leaves
+this assignment out) and the next action is the agent's greedy argmax Q1(s'_sim). The rollout runs for N steps
+(``horizon``) or fewer when the human's actual horizon is shorter (see below).
+
+sum_r_human, which the paper's Algorithm 2 leaves loose, is accumulated here as: the actual rewards r_i, r_{i+1},
+..., r_{i+N-1} of the transitions that followed in the same episode (the human's actions inside the intervention
+window, and the agent's if the window closed within the horizon), stopping at the end of the episode; a crash among
+them sets it to -1, the same rule as for the agent. The agent's rollout gets the same number of steps. The EPM
+agrees with the intervention when sum_r_human >= sum_r_agent (ties count as agreement: the intervention did no
+harm; ``ties_agree``).
+
+The Q-network saw lit and noisy frames, the models see clean ones: frames of a rollout are fed to Q through
+:func:`~iddqn_sumo.observation.apply_light` with the episode's light, real frames with their recorded noise-bank
+entries and predicted frames with entries drawn from a seeded generator. Against the truth (``truth.py``) the
+models are rolled open-loop with the true rollout's actions, so the comparison measures the models, not a policy
+that changed since.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import torch
+
+from ..config import LightConfig
+from ..observation import NOISE_BANK, apply_light
+from .data import EPISODE_KEY, Transitions
+from .models import CrashClassifier, PredictiveModel, binary_metrics
+
+
+def human_sums(tr: Transitions, idx: np.ndarray, horizon: int) -> dict[str, np.ndarray]:
+    """sum_r_human of each transition in ``idx``: its next ``horizon`` actual rewards in the same episode."""
+    n = len(tr)
+    ret = np.zeros(len(idx), np.float64)
+    steps = np.zeros(len(idx), np.int64)
+    crashed = np.zeros(len(idx), bool)
+    follow = np.full((len(idx), horizon), -1, np.int64)
+    for row, i in enumerate(idx):
+        for j in range(horizon):
+            t = i + j
+            if t >= n or tr.episode[t] != tr.episode[i] or tr.pos[t] != tr.pos[i] + j:
+                break
+            follow[row, j] = t
+            steps[row] = j + 1
+            if tr.crashed[t]:
+                ret[row], crashed[row] = -1.0, True
+                break
+            ret[row] += tr.reward[t]
+            if tr.done[t]:
+                break
+    return {"ret": ret, "steps": steps, "crashed": crashed, "follow": follow}
+
+
+def _observed(frames: np.ndarray, noise: np.ndarray, light: np.ndarray, cfg: LightConfig) -> np.ndarray:
+    """(B, stack*3, H, W) observations the agent would see of clean (B, stack, 3, H, W) frames."""
+    out = np.empty_like(frames)
+    for b in range(len(frames)):
+        for k in range(frames.shape[1]):
+            out[b, k] = apply_light(frames[b, k], int(light[b]), int(noise[b, k]), cfg)
+    return out.reshape(len(frames), -1, *frames.shape[-2:])
+
+
+def _img(a: np.ndarray) -> torch.Tensor:
+    return torch.from_numpy(a).float().div_(255.0)
+
+
+@torch.no_grad()
+def epm_rollout(
+    pred: PredictiveModel, clf: CrashClassifier, q: torch.nn.Module | None, tr: Transitions, idx: np.ndarray,
+    first_action: np.ndarray, steps: np.ndarray, horizon: int, light_cfg: LightConfig, threshold: float, seed: int,
+    actions: np.ndarray | None = None,
+) -> dict[str, np.ndarray]:  # fmt: skip
+    """Roll the agent inside the models from the states s of ``idx`` for ``steps`` (<= horizon) steps each.
+
+    Actions after the first are argmax Q1 of the predicted state, or ``actions[:, j]`` when given (open loop).
+    Returns the predicted sum_r_agent, crash flags, lengths, predicted clean frames and the actions taken.
+    """
+    pred.eval()
+    clf.eval()
+    rng = np.random.default_rng(seed)
+    b_n = len(idx)
+    frames = tr.frames[tr.s_ids[idx]].copy()
+    noise = tr.frame_noise[tr.s_ids[idx]].copy()
+    light = tr.light[idx]
+    sensors = tr.sensors[idx].astype(np.float32).copy()
+    a = np.asarray(first_action, np.int64).copy()
+    total = np.zeros(b_n, np.float64)
+    crashed = np.zeros(b_n, bool)
+    alive = np.ones(b_n, bool)
+    length = np.zeros(b_n, np.int64)
+    out_frames = np.zeros((b_n, horizon, *frames.shape[2:]), np.uint8)
+    out_actions = np.full((b_n, horizon), -1, np.int64)
+    noisy = np.array([light_cfg.noise_std[k] > 0 for k in range(3)])
+    for j in range(horizon):
+        act = np.nonzero(alive & (j < steps))[0]
+        if not len(act):
+            break
+        s = frames[act]
+        f, r, sn = pred(_img(s.reshape(len(act), -1, *s.shape[-2:])), torch.from_numpy(sensors[act]),
+                        torch.from_numpy(a[act]))  # fmt: skip
+        f8 = (f * 255.0).round().clamp(0, 255).to(torch.uint8).numpy()
+        s_next = np.concatenate([s[:, 1:], f8[:, None]], axis=1)
+        logit = clf(_img(s.reshape(len(act), -1, *s.shape[-2:])), _img(s_next.reshape(len(act), -1, *s.shape[-2:])),
+                    torch.from_numpy(sensors[act]), sn)  # fmt: skip
+        crash = (torch.sigmoid(logit) > threshold).numpy()
+        out_frames[act, j], out_actions[act, j], length[act] = f8, a[act], j + 1
+        total[act[crash]], crashed[act[crash]], alive[act[crash]] = -1.0, True, False
+        ok = act[~crash]
+        total[ok] += r.numpy()[~crash]
+        frames[act], sensors[act] = s_next, sn.numpy()
+        new_noise = np.where(noisy[light[act]], rng.integers(NOISE_BANK, size=len(act)), -1)
+        noise[act] = np.concatenate([noise[act][:, 1:], new_noise[:, None]], axis=1)
+        if j + 1 >= horizon or not len(ok):
+            continue
+        if actions is not None:
+            a[ok] = np.maximum(actions[ok, j + 1], 0)
+        elif q is not None:
+            obs = _observed(frames[ok], noise[ok], light[ok], light_cfg)
+            a[ok] = q(torch.from_numpy(obs), torch.from_numpy(sensors[ok])).argmax(dim=1).numpy()
+    return {"ret": total, "crashed": crashed, "length": length, "frames": out_frames, "actions": out_actions}
+
+
+def verdict(human: np.ndarray, agent: np.ndarray, ties_agree: bool) -> np.ndarray:
+    """True where the human's sum is better than the agent's (or equal, with ``ties_agree``)."""
+    return human >= agent if ties_agree else human > agent
+
+
+def algorithm2(
+    pred: PredictiveModel, clf: CrashClassifier, q: torch.nn.Module, tr: Transitions, horizon: int,
+    light_cfg: LightConfig, threshold: float, seed: int, ties_agree: bool = True, store_index: int = 0,
+) -> dict[str, Any]:  # fmt: skip
+    """Algorithm 2 over every intervention transition of store ``store_index`` in ``tr``."""
+    idx = np.nonzero(tr.intervened & (tr.episode // EPISODE_KEY == store_index))[0]
+    h = human_sums(tr, idx, horizon)
+    e = epm_rollout(pred, clf, q, tr, idx, tr.a_agent[idx], h["steps"], horizon, light_cfg, threshold, seed)
+    agree = verdict(h["ret"], e["ret"], ties_agree)
+    return {"idx": idx, "human": h, "epm": e, "agree": agree, "ties": h["ret"] == e["ret"]}
+
+
+def compare_truth(
+    pred: PredictiveModel, clf: CrashClassifier, tr: Transitions, truth: dict[str, np.ndarray], alg2: dict[str, Any],
+    horizon: int, light_cfg: LightConfig, threshold: float, seed: int, ties_agree: bool = True,
+) -> dict[str, Any]:  # fmt: skip
+    """The EPM against the true counterfactuals recorded during training (matched by env step)."""
+    where = {int(tr.env_step[i]): k for k, i in enumerate(alg2["idx"])}
+    rows = [(r, where[int(s)]) for r, s in enumerate(truth["env_step"]) if int(s) in where]
+    if not rows:
+        return {"matched": 0}
+    t_rows, a_rows = np.array([r for r, _ in rows]), np.array([k for _, k in rows])
+    idx = alg2["idx"][a_rows]
+    acts = truth["actions"][t_rows].astype(np.int64)
+    t_len = truth["length"][t_rows].astype(np.int64)
+    t_ret = truth["ret"][t_rows].astype(np.float64)
+    t_crash = truth["crashed"][t_rows]
+    e = epm_rollout(pred, clf, None, tr, idx, acts[:, 0], t_len, horizon, light_cfg, threshold, seed, actions=acts)
+    h_ret = alg2["human"]["ret"][a_rows]
+    true_v = verdict(h_ret, t_ret, ties_agree)
+    open_v = verdict(h_ret, e["ret"], ties_agree)
+    closed_v = alg2["agree"][a_rows]
+    crash = binary_metrics(t_crash, e["crashed"])
+    return {
+        "matched": len(rows), "t_rows": t_rows, "a_rows": a_rows, "epm_open": e, "true_ret": t_ret,
+        "true_crashed": t_crash, "true_verdict": true_v, "open_verdict": open_v,
+        "verdict_agreement_open": float((true_v == open_v).mean()),
+        "verdict_agreement_closed": float((true_v == closed_v).mean()),
+        "true_human_agreement": float(true_v.mean()),
+        "ret_mae": float(np.abs(e["ret"] - t_ret).mean()),
+        "crash_accuracy": crash["accuracy"], "crash_f1": crash["f1"], "true_crash_rate": float(t_crash.mean()),
+        "pred_crash_rate": float(e["crashed"].mean()),
+    }  # fmt: skip

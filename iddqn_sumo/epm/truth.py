@@ -1,0 +1,165 @@
+"""True counterfactuals, which the paper could not have: at each intervention step of training, before the human's
+action is executed, the simulation is forked (:meth:`~iddqn_sumo.env.DrivingEnv.fork`) and the agent drives alone
+for ``horizon`` steps in the real simulator: first its recorded action a_agent (the epsilon-greedy choice that the
+human overrode), then its greedy Q1 action. The fork is undone afterwards, so training goes on exactly as without it
+(no generator of the run is drawn from: greedy acting uses none, and the env's generators are part of the fork).
+
+The rollout follows Algorithm 2's rule: the rewards are summed, a crash sets the sum to -1 and ends the rollout;
+the end of the episode (success, time limit, route end) also ends it. Each record holds the episode, the env step
+of the intervention transition (the store's ``env_step`` of that transition), the actions, rewards and clean frames
+of the rollout.
+
+Layout: ``RUN/counterfactual/chunk_000000.npz, ...`` (written whole through a temporary file and a rename; loaded
+with ``allow_pickle=False``); ``truncate_after`` drops records newer than a checkpoint when a run resumes.
+"""
+
+from __future__ import annotations
+
+import io
+import re
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..config import _check, atomic_write_bytes
+from ..store import StoreError
+
+CHUNK_RE = re.compile(r"^chunk_(\d{6})\.npz$")
+SCALAR_FIELDS: dict[str, Any] = {
+    "episode": np.int64,
+    "env_step": np.int64,
+    "step": np.int32,
+    "length": np.int8,
+    "crashed": np.bool_,
+    "ret": np.float32,
+    "light": np.int8,
+}
+
+
+@dataclass(frozen=True)
+class CounterfactualConfig:
+    """True counterfactual rollouts during training (method iddqn; only intervention steps fork)."""
+
+    enabled: bool = True
+    """Fork the simulation at each intervention step and roll the agent's own policy (on by default)."""
+    horizon: int = 4
+    """Steps of each rollout, the paper's evaluation horizon N (steps)."""
+    chunk: int = 250
+    """Records per chunk file (1)."""
+
+    def __post_init__(self) -> None:
+        _check(1 <= self.horizon <= 64, "counterfactual.horizon must lie in [1, 64] steps")
+        _check(self.chunk >= 1, "counterfactual.chunk must be >= 1")
+
+
+def chunk_paths(directory: str | Path) -> list[Path]:
+    d = Path(directory)
+    return sorted(p for p in d.iterdir() if CHUNK_RE.match(p.name)) if d.is_dir() else []
+
+
+def _load(path: Path) -> dict[str, np.ndarray]:
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as e:
+        raise StoreError(f"counterfactual chunk {path} is corrupted ({type(e).__name__}); delete it") from None
+
+
+def _save(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **arrays)
+    atomic_write_bytes(path, buf.getvalue())
+
+
+def read_truth(directory: str | Path) -> dict[str, np.ndarray] | None:
+    """All records of a run's ``counterfactual/`` folder, or None when it has none."""
+    chunks = [_load(p) for p in chunk_paths(directory)]
+    chunks = [c for c in chunks if len(c["env_step"])]
+    if not chunks:
+        return None
+    return {k: np.concatenate([c[k] for c in chunks]) for k in chunks[0]}
+
+
+def truncate_after(directory: str | Path, env_step: int) -> int:
+    """Drop records with ``env_step`` above the given one (resume from a checkpoint); returns how many."""
+    dropped = 0
+    for path in chunk_paths(directory):
+        data = _load(path)
+        keep = data["env_step"] <= env_step
+        if keep.all():
+            continue
+        dropped += int((~keep).sum())
+        if not keep.any():
+            path.unlink()
+        else:
+            _save(path, {k: v[keep] for k, v in data.items()})
+    return dropped
+
+
+def rollout(env: Any, agent: Any, obs: dict[str, np.ndarray], first_action: int, horizon: int) -> dict[str, Any]:
+    """The agent alone for ``horizon`` steps from the env's current state, inside a fork (the env is unchanged)."""
+    c, h, w = env.rasterizer.last_clean.shape
+    actions = np.full(horizon, -1, np.int16)
+    rewards = np.zeros(horizon, np.float32)
+    frames = np.zeros((horizon, c, h, w), np.uint8)
+    total, crashed, n = 0.0, False, 0
+    with env.fork():
+        a = int(first_action)
+        for j in range(horizon):
+            nxt, r, term, trunc, info = env.step(a)
+            actions[j], rewards[j], frames[j] = a, r, env.rasterizer.last_clean
+            n = j + 1
+            if info["crashed"]:
+                total, crashed = -1.0, True
+                break
+            total += r
+            if term or trunc:
+                break
+            a = agent.greedy(nxt)
+    return {"actions": actions, "rewards": rewards, "frames": frames, "length": n, "crashed": crashed, "ret": total}
+
+
+class TruthRecorder:
+    """Forks at intervention steps and appends the rollouts to ``directory`` in chunks."""
+
+    def __init__(self, cfg: CounterfactualConfig, directory: str | Path) -> None:
+        self.cfg = cfg
+        self.dir = Path(directory)
+        self.dir.mkdir(parents=True, exist_ok=True)
+        existing = chunk_paths(self.dir)
+        self.next_chunk = int(CHUNK_RE.match(existing[-1].name).group(1)) + 1 if existing else 0  # type: ignore[union-attr]
+        self._rows: list[dict[str, Any]] = []
+
+    @classmethod
+    def for_run(cls, cfg: CounterfactualConfig, method: str, run_dir: Path, step: int) -> TruthRecorder | None:
+        """The recorder of a run (None when switched off or without interventions); drops records after ``step``."""
+        if not cfg.enabled or method != "iddqn":
+            return None
+        truncate_after(run_dir / "counterfactual", step)
+        return cls(cfg, run_dir / "counterfactual")
+
+    def record(
+        self, env: Any, agent: Any, obs: dict[str, np.ndarray], a_agent: int, episode: int, env_step: int
+    ) -> None:
+        """Fork, roll the agent for the horizon, restore; ``env_step`` is the step counter after the real action."""
+        r = rollout(env, agent, obs, a_agent, self.cfg.horizon)
+        r.update(episode=episode, env_step=env_step, step=env._steps + 1, light=env.rasterizer.light_index)
+        self._rows.append(r)
+        if len(self._rows) >= self.cfg.chunk:
+            self.flush()
+
+    def flush(self) -> None:
+        if not self._rows:
+            return
+        arrays = {k: np.array([r[k] for r in self._rows], dtype=t) for k, t in SCALAR_FIELDS.items()}
+        for k in ("actions", "rewards", "frames"):
+            arrays[k] = np.stack([r[k] for r in self._rows])
+        _save(self.dir / f"chunk_{self.next_chunk:06d}.npz", arrays)
+        self.next_chunk += 1
+        self._rows = []
+
+    def close(self) -> None:
+        self.flush()

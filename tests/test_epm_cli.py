@@ -1,0 +1,55 @@
+"""The EPM commands end to end on a tiny training run with true counterfactuals (libsumo)."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+import torch
+
+from iddqn_sumo.config import save_toml
+from iddqn_sumo.epm.__main__ import main
+from iddqn_sumo.epm.truth import CounterfactualConfig
+from iddqn_sumo.schedules import InterventionConfig
+from iddqn_sumo.train import TrainConfig, Trainer
+
+pytestmark = pytest.mark.sumo
+
+
+def test_collect_train_evaluate_write_the_table(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # on a shared 2-core machine two threads make the tiny networks ~10x slower
+    run = tmp_path / "run"
+    cfg = replace(
+        TrainConfig.preset("tiny"), total_steps=240, learning_starts=10_000,
+        interventions=InterventionConfig(h_freq=120, h_steps=40), counterfactual=CounterfactualConfig(chunk=32),
+    )  # fmt: skip
+    run.mkdir()
+    save_toml(cfg, run / "config.toml")
+    Trainer(cfg, run).run(progress=False)
+    try:
+        assert main(["collect", str(run), "--episodes", "4", "--explore", "0.2", "--no-progress"]) == 0
+        test = tmp_path / "coastal"
+        args = ["collect", str(run), "--scenario", "coastal", "--episodes", "2", "--out", str(test), "--no-progress"]
+        assert main(args) == 0
+        assert main(args) == 2  # a second collect into the same store refuses and writes nothing
+        assert "already holds a store" in capsys.readouterr().err
+        assert main(["evaluate", str(run), "--no-progress"]) == 2  # no models yet: one line, exit 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "epm train" in err[0]
+        assert main(["train", str(run), "--preset", "tiny", "--epochs", "1", "--threads", "1", "--no-progress"]) == 0
+        assert main(["evaluate", str(run), "--test-store", str(test), "--no-progress"]) == 0
+    finally:
+        torch.set_num_threads(threads)
+    report = json.loads((run / "epm" / "report.json").read_text())
+    assert set(report["table"]) == {"training env", "testing env"}
+    for col in report["table"].values():
+        assert {"accuracy", "f1", "ssim_loss", "reward_mae"} <= set(col)
+    assert report["algorithm2"]["n"] == 80 and 0 <= report["algorithm2"]["agreement"] <= 1
+    assert report["truth"]["matched"] == 80 and 0 <= report["truth"]["verdict_agreement_open"] <= 1
+    md = (run / "epm" / "report.md").read_text()
+    assert "| C(s, s') | Accuracy (%) |" in md and "true counterfactuals" in md
+    for g in report["gallery"]:
+        assert (run / "epm" / g).read_bytes()[:4] == b"\x89PNG"
