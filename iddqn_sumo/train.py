@@ -332,7 +332,7 @@ class Trainer:
                 in_window = k
                 a_agent = self.agent.act(obs, eps, self.act_rng)
                 if k >= 0 and self.truth is not None:  # fork before the human acts: what the agent alone would do
-                    self.truth.record(self.env, self.agent, obs, a_agent, self.episode, self.step + 1)
+                    self.truth.record(self.env, self.agent, a_agent, self.episode, self.step + 1)
                 if k >= 0:
                     a_human = int(self.human.act(obs, info))
                     action, intervened = a_human, True

@@ -99,7 +99,7 @@ def truncate_after(directory: str | Path, env_step: int) -> int:
     return dropped
 
 
-def rollout(env: Any, agent: Any, obs: dict[str, np.ndarray], first_action: int, horizon: int) -> dict[str, Any]:
+def rollout(env: Any, agent: Any, first_action: int, horizon: int) -> dict[str, Any]:
     """The agent alone for ``horizon`` steps from the env's current state, inside a fork (the env is unchanged)."""
     c, h, w = env.rasterizer.last_clean.shape
     actions = np.full(horizon, -1, np.int16)
@@ -141,11 +141,9 @@ class TruthRecorder:
         truncate_after(run_dir / "counterfactual", step)
         return cls(cfg, run_dir / "counterfactual")
 
-    def record(
-        self, env: Any, agent: Any, obs: dict[str, np.ndarray], a_agent: int, episode: int, env_step: int
-    ) -> None:
+    def record(self, env: Any, agent: Any, a_agent: int, episode: int, env_step: int) -> None:
         """Fork, roll the agent for the horizon, restore; ``env_step`` is the step counter after the real action."""
-        r = rollout(env, agent, obs, a_agent, self.cfg.horizon)
+        r = rollout(env, agent, a_agent, self.cfg.horizon)
         r.update(episode=episode, env_step=env_step, step=env._steps + 1, light=env.rasterizer.light_index)
         self._rows.append(r)
         if len(self._rows) >= self.cfg.chunk:
