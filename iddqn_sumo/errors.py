@@ -24,3 +24,7 @@ class ScenarioError(IddqnSumoError, ValueError):
 
 class SimulationError(IddqnSumoError, RuntimeError):
     """The SUMO simulation cannot be started or used as asked."""
+
+
+class RecordingError(IddqnSumoError, ValueError):
+    """A human recording is missing, truncated, corrupted or of another format."""

@@ -2,8 +2,9 @@
 
 Algorithm 1 of the paper, environment side, one env step at a time:
 
-1. epsilon-greedy agent action a_agent; if an intervention window is open, the human acts and its action a_human
-   is executed (I(s) = 1), else a_agent is executed (a_human = -1);
+1. epsilon-greedy agent action a_agent; if the human is in control (:mod:`human_oracle.takeover`: an intervention
+   window is open, or the risk gate or the human took over, within the human budget), the human acts and its
+   action a_human is executed (I(s) = 1), else a_agent is executed (a_human = -1);
 2. step the env; store the transition in the prioritised replay D and in the evaluative store D_store;
 3. every ``update_every`` env steps (after ``learning_starts``), one iDDQN update with the current lambda_h;
 4. at an episode end: one row of ``metrics/episodes.csv``, reset.
@@ -34,7 +35,8 @@ from typing import Any
 import numpy as np
 import torch
 
-from human_oracle.scripted import DriverConfig, ScriptedDriver
+from human_oracle.scripted import DriverConfig
+from human_oracle.takeover import Takeover, TakeoverConfig, make_human, recording_meta
 
 from .agents.iddqn import IDDQNAgent, IDDQNConfig
 from .cli import run_cli
@@ -43,13 +45,14 @@ from .env import DrivingEnv
 from .errors import ConfigError
 from .networks import NetworkConfig
 from .replay import PrioritizedReplay, ReplayConfig
-from .schedules import EpsilonConfig, InterventionConfig, LambdaConfig, epsilon, intervention_index, lambda_h
+from .schedules import AdaptiveLambda, EpsilonConfig, InterventionConfig, LambdaConfig, epsilon
 from .store import StoreWriter, chunk_paths, read_store, truncate_after
 
 METHODS = ("iddqn", "ddqn")
 EPISODE_FIELDS = (
     "episode", "env_step", "return", "length", "success", "crashed", "crash_kind", "truncation_reason",
     "human_steps", "interventions_used", "epsilon", "lambda_h", "mean_loss", "light",
+    "human_steps_total", "takeovers", "takeover_rate", "human_share", "budget_left",
 )  # fmt: skip
 TIMING_FIELDS = ("episode", "env_step", "wall_s")
 TB_LOSS_EVERY = 50
@@ -88,6 +91,8 @@ class TrainConfig:
     """When the human takes over."""
     driver: DriverConfig = field(default_factory=DriverConfig)
     """The scripted human."""
+    takeover: TakeoverConfig = field(default_factory=TakeoverConfig)
+    """Which human (scripted, keyboard, gamepad, recorded) and when it takes over (schedule, risk, free)."""
 
     def __post_init__(self) -> None:
         _check(self.method in METHODS, f"unknown method {self.method!r}; choose one of {', '.join(METHODS)}")
@@ -190,9 +195,10 @@ class Trainer:
         torch.manual_seed(cfg.seed)
         self.agent = IDDQNAgent(obs_cfg.shape, 6, cfg.env.ego.n_actions, cfg.learner)
         self.replay = PrioritizedReplay(cfg.replay, frame_shape, stack=obs_cfg.frames)
-        self.human = human or ScriptedDriver(
-            cfg.driver, ego=cfg.env.ego, obs=obs_cfg, step_length_s=cfg.env.sim.step_length_s
-        )
+        self.human = human or make_human(cfg.takeover, cfg.driver, self.env)
+        self.takeover = Takeover(cfg.takeover, cfg.interventions, enabled=cfg.method == "iddqn", run_dir=run_dir,
+                                 meta=recording_meta(cfg.scenario, cfg.seed, cfg.env.sim.step_length_s))  # fmt: skip
+        self.lam = AdaptiveLambda(cfg.lambda_h)
         seeds = np.random.SeedSequence(cfg.seed).spawn(2)
         self.act_rng = np.random.default_rng(seeds[0])
         self.replay_rng = np.random.default_rng(seeds[1])
@@ -219,10 +225,13 @@ class Trainer:
             "env_rng": self.env.np_random.bit_generator.state,
             "torch_rng": torch.get_rng_state(),
             "max_priority": float(self.replay.max_priority),
+            "takeover": self.takeover.state_dict(),
+            "lambda": self.lam.state_dict(),
         }
 
     def checkpoint(self) -> None:
         self.store.flush()
+        self.takeover.flush()
         state = self.state()
         save_checkpoint(self.dir / "checkpoints" / "latest.pt", state)
         if self.step % self.cfg.checkpoint_every == 0:
@@ -241,6 +250,8 @@ class Trainer:
         self.episode = int(state["episode"])
         self.interventions_used = int(state["interventions_used"])
         self.human_steps_total = int(state["human_steps_total"])
+        self.takeover.load_state_dict(state.get("takeover") or self.takeover.legacy_state(state), self.step)
+        self.lam.load_state_dict(state.get("lambda", {}))
         self.act_rng.bit_generator.state = state["act_rng"]
         self.replay_rng.bit_generator.state = state["replay_rng"]
         self.env.np_random.bit_generator.state = state["env_rng"]
@@ -310,26 +321,16 @@ class Trainer:
         try:
             obs, info = self._start_episode()
             ep_return, ep_len, ep_human, losses = 0.0, 0, 0, []
-            # a run resumed inside an intervention window must not count that intervention twice
-            in_window = (
-                intervention_index(self.step - 1, cfg.interventions) if self.step > 0 and cfg.method == "iddqn" else -1
-            )
             while self.step < cfg.total_steps and not self._stop:
                 if max_wall_s is not None and self.step % 100 == 0 and time.perf_counter() - t0 > max_wall_s:
                     break
                 eps = epsilon(self.step, cfg.epsilon)
-                lam = lambda_h(self.step, cfg.lambda_h) if cfg.method == "iddqn" else 0.0
-                k = intervention_index(self.step, cfg.interventions) if cfg.method == "iddqn" else -1
-                if k >= 0 and k != in_window:
-                    self.interventions_used += 1
-                    self.human.reset()
-                in_window = k
+                lam = self.lam.value(self.step) if cfg.method == "iddqn" else 0.0
                 a_agent = self.agent.act(obs, eps, self.act_rng)
-                if k >= 0:
-                    a_human = int(self.human.act(obs, info))
-                    action, intervened = a_human, True
-                else:
-                    a_human, action, intervened = -1, a_agent, False
+                # the human drives when the takeover controller says so (schedule, risk gate or free), within budget
+                a_human, intervened = self.takeover.act(self.step, self.episode, obs, info, self.human, lam)
+                action = a_human if intervened else a_agent
+                self.interventions_used = self.takeover.interventions_used
                 next_obs, reward, terminated, truncated, info = self.env.step(action)
                 info["intervened"], info["human_action"] = intervened, a_human
                 self.step += 1
@@ -346,6 +347,7 @@ class Trainer:
                     batch = self.replay.sample(cfg.learner.batch_size, self.replay_rng)
                     loss, prio = self.agent.update(batch, lam)
                     self.replay.update_priorities(batch["index"], prio)
+                    self.lam.observe_agent(self.agent, batch)  # the adaptive lambda_h's agreement measurement
                     losses.append(loss)
                     if self.agent.updates % TB_LOSS_EVERY == 0:
                         tb.add_scalar("train/loss", loss, self.step)
@@ -358,7 +360,8 @@ class Trainer:
                          "crash_kind": info["crash_kind"], "truncation_reason": info["truncation_reason"],
                          "human_steps": ep_human, "interventions_used": self.interventions_used,
                          "epsilon": f"{eps:.6f}", "lambda_h": f"{lam:.6f}",
-                         "mean_loss": f"{np.mean(losses):.6f}" if losses else "", "light": info["light"]},
+                         "mean_loss": f"{np.mean(losses):.6f}" if losses else "", "light": info["light"],
+                         **self.takeover.metrics(self.step)},
                     )  # fmt: skip
                     _csv_append(
                         self.dir / "metrics" / "timing.csv", TIMING_FIELDS,
@@ -369,6 +372,9 @@ class Trainer:
                         ("episode/success", int(info["success"])), ("episode/crashed", int(info["crashed"])),
                         ("episode/human_steps", ep_human), ("schedule/epsilon", eps), ("schedule/lambda_h", lam),
                         ("schedule/interventions_used", self.interventions_used),
+                        ("human/steps_total", self.takeover.human_steps), ("human/takeovers", self.takeover.takeovers),
+                        ("human/takeover_rate", self.takeover.takeover_rate(self.step)),
+                        ("human/budget_left", self.takeover.budget_left),
                     ):  # fmt: skip
                         tb.add_scalar(key, value, self.step)
                     bar.set_postfix(
@@ -386,6 +392,7 @@ class Trainer:
             signal.signal(signal.SIGINT, previous)
             tb.close()
             bar.close()
+            self.takeover.close(self.human)
             self.store.close()
             self.env.close()
         return self.dir
@@ -403,7 +410,14 @@ def make_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m iddqn_sumo.train", description=__doc__.splitlines()[0])
     p.add_argument("scenario", nargs="?", default="residential", help="residential, coastal or a .net.xml path")
     p.add_argument("--method", choices=METHODS, default=None, help="iddqn (default) or ddqn")
-    p.add_argument("--lambda-h", default=None, help="decay (default), or a constant in [0, 1]")
+    p.add_argument("--lambda-h", default=None, help="decay (default), adaptive, or a constant in [0, 1]")
+    p.add_argument("--human", default=None, help="scripted (default), keyboard, gamepad or recorded:PATH")
+    p.add_argument(
+        "--takeover",
+        choices=("schedule", "risk", "free"),
+        default=None,
+        help="when the human takes over: schedule (default), risk (the risk gate) or free (the human)",
+    )
     p.add_argument("--seed", type=int, default=None, help="seed (default 0)")
     p.add_argument("--steps", type=int, default=None, help="total env steps (default 100000)")
     p.add_argument("--preset", choices=("paper", "fast", "tiny"), default="fast", help="env/network size preset")
@@ -428,16 +442,21 @@ def config_from_args(args: argparse.Namespace) -> TrainConfig:
              if getattr(args, f) is not None}  # fmt: skip
     if inter:
         over["interventions"] = inter
+    take = {k: getattr(args, f) for f, k in (("human", "human"), ("takeover", "mode")) if getattr(args, f) is not None}
+    if take:
+        over["takeover"] = take
     if args.lambda_h is not None:
-        if args.lambda_h == "decay":
-            over["lambda_h"] = {"schedule": "decay"}
+        if args.lambda_h in ("decay", "adaptive"):
+            over["lambda_h"] = {"schedule": args.lambda_h}
         else:
             try:
                 value = float(args.lambda_h)
             except ValueError:
-                raise ConfigError(f"--lambda-h {args.lambda_h!r}: give 'decay' or a number in [0, 1]") from None
+                raise ConfigError(
+                    f"--lambda-h {args.lambda_h!r}: give 'decay', 'adaptive' or a number in [0, 1]"
+                ) from None
             if not math.isfinite(value):
-                raise ConfigError(f"--lambda-h {args.lambda_h!r}: give 'decay' or a number in [0, 1]")
+                raise ConfigError(f"--lambda-h {args.lambda_h!r}: give 'decay', 'adaptive' or a number in [0, 1]")
             over["lambda_h"] = {"schedule": "constant", "value": value}
     return merge(cfg, over)
 
