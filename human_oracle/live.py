@@ -104,6 +104,7 @@ class LiveHuman:
     ) -> None:
         if device not in ("keyboard", "gamepad"):
             raise ConfigError(f"live human device {device!r} is unknown; use keyboard or gamepad")
+        os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
         try:
             import pygame
         except ImportError:

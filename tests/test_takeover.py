@@ -15,9 +15,16 @@ from iddqn_sumo.schedules import InterventionConfig
 
 
 def info(lat: float = 0.0, head_deg: float = 0.0, step: int = 0) -> dict:
-    return {"lateral_error_m": lat, "heading_error_rad": math.radians(head_deg), "speed_kmh": 36.0,
-            "steer_deg": 0.0, "obstacles": np.zeros((16, 8), np.float32),
-            "route_ahead": np.column_stack([np.arange(1, 21) * 2.0, np.zeros(20)]).astype(np.float32), "step": step}  # fmt: skip
+    route = np.column_stack([np.arange(1, 21) * 2.0, np.zeros(20)]).astype(np.float32)
+    return {
+        "lateral_error_m": lat,
+        "heading_error_rad": math.radians(head_deg),
+        "speed_kmh": 36.0,
+        "steer_deg": 0.0,
+        "obstacles": np.zeros((16, 8), np.float32),
+        "route_ahead": route,
+        "step": step,
+    }
 
 
 class Human:
