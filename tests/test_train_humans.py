@@ -13,13 +13,21 @@ import pytest
 
 from human_oracle.recorded import RecordedHuman
 from human_oracle.recording import read_recording
-from human_oracle.takeover import TakeoverConfig
+from human_oracle.takeover import Takeover, TakeoverConfig
 from iddqn_sumo.config import save_toml
 from iddqn_sumo.schedules import InterventionConfig, LambdaConfig
 from iddqn_sumo.store import read_store
 from iddqn_sumo.train import TrainConfig, Trainer, load_checkpoint, main
 
 pytestmark = pytest.mark.sumo
+
+
+class Human:
+    def act(self, obs: dict, info: dict) -> int:
+        return 16
+
+    def reset(self, seed: int | None = None) -> None:
+        pass
 
 
 def _train(out: Path, *extra: str) -> Path:
@@ -168,3 +176,25 @@ def test_keyboard_person_in_free_takeover_mode(tmp_path: Path) -> None:
     meta, rec = read_recording(tmp_path / "run")
     assert meta["device"] == "keyboard" and len(rec["env_step"]) == 40  # the person is recorded at every step
     assert rec["intervened"].tolist() == data["intervened"].tolist()
+
+
+@pytest.mark.parametrize("offset_m", [0.0, 1.4, -1.4])
+def test_risk_gate_on_a_real_state_near_the_road_edge(offset_m: float) -> None:
+    import math
+
+    from iddqn_sumo.config import EnvConfig
+    from iddqn_sumo.env import DrivingEnv
+
+    env = DrivingEnv("residential", config=EnvConfig.tiny())
+    try:
+        env.reset(seed=4)
+        e = env.ego
+        e.x, e.y = e.x - offset_m * math.sin(e.yaw), e.y + offset_m * math.cos(e.yaw)  # beside the centre line
+        obs, _, _, _, info = env.step(16)
+        assert info["lateral_error_m"] == pytest.approx(offset_m, abs=0.15)
+        t = Takeover(TakeoverConfig(mode="risk"), InterventionConfig())
+        _, control = t.act(1, 0, obs, info, Human())
+        assert control == (offset_m != 0.0)
+        assert t.gate.last_reason == ("lateral" if offset_m else "")
+    finally:
+        env.close()
