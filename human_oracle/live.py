@@ -17,6 +17,9 @@ Controls (keyboard; the gamepad has the same on its buttons):
 * pause: P (gamepad ``button_pause``): the simulation waits; the window stays responsive.
 * quit: Esc or Q (gamepad ``button_quit``): like Ctrl-C - the run writes a checkpoint and exits.
 
+Departure from the paper (also in ``docs/paper-fidelity.md``): the paper's experts used "a driving interface" it
+does not describe; keys here steer through a rate-limited angle instead of jumping between actions.
+
 Pacing: while the person drives, every step waits for the next tick of the env's control rate (10 Hz at 0.1 s per
 step), so the car moves in real time; while the agent drives, training runs free and the window is redrawn only
 every ``render_every`` steps (keys are read every step). Headless (``SDL_VIDEODRIVER=dummy``) everything works the

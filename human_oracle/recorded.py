@@ -16,6 +16,8 @@ all recorded steps, so in the free-takeover mode the recorded person also decide
 if the recording has steps where the person was not in control (live recordings); a scripted recording, whose
 human was consulted only in control, leaves the decision to the schedule or the gate (None).
 
+Not in the paper (whose humans were always live); listed in ``docs/paper-fidelity.md``.
+
 On a recorded state the nearest step is that step itself (distance 0), so the recorded actions are reproduced
 exactly there (tested). The image is not used: pose and obstacles are what the scripted and the live human react
 to, and they carry over between networks.

@@ -19,6 +19,10 @@ budget by construction (each window lasts at most h_steps); risk and free stop t
 The controller's state (counters, window, gate, whether the human is in control) is saved in checkpoints
 (``state_dict``, plain ints/bools/strings), so a resumed run counts a window or a takeover once.
 
+Departures from the paper (also in ``docs/paper-fidelity.md``): the paper has only the schedule; ``risk`` and
+``free`` are ours, and so is a live person's option to hand back inside a window. The budget is the paper's
+H_limit x h_steps in every mode, so the modes use the same human effort at most.
+
 Every human session is recorded (:mod:`human_oracle.recording`) to ``RUN/human/`` unless ``record`` is false.
 
 Human sources (``human``): ``scripted`` (:class:`~human_oracle.scripted.ScriptedDriver`), ``keyboard`` and
@@ -77,17 +81,23 @@ class TakeoverConfig:
             "recorded:PATH, or --takeover schedule / risk",
         )
         _check(self.record_chunk >= 1, "takeover.record_chunk must be >= 1")
-        if self.human.startswith("recorded:"):
-            from .recording import read_meta
 
-            read_meta(self.human.split(":", 1)[1])  # a missing or foreign recording fails before a run starts
-        if self.human in LIVE_HUMANS:
-            import importlib.util
 
-            _check(
-                importlib.util.find_spec("pygame") is not None,
-                "the live window needs pygame; install it with pip install 'iddqn-sumo[human]'",
-            )
+def check_human_source(cfg: TakeoverConfig) -> None:
+    """Fail before a new run starts if its human cannot be had: a recording that is missing, truncated or corrupted
+    (read whole), or no pygame for a live window. Not part of ``__post_init__``: evaluating a finished run must not
+    need its human."""
+    if cfg.human.startswith("recorded:"):
+        from .recording import read_recording
+
+        read_recording(cfg.human.split(":", 1)[1])
+    if cfg.human in LIVE_HUMANS:
+        import importlib.util
+
+        _check(
+            importlib.util.find_spec("pygame") is not None,
+            "the live window needs pygame; install it with pip install 'iddqn-sumo[human]'",
+        )
 
 
 def make_human(cfg: TakeoverConfig, driver: Any, env: Any) -> Any:

@@ -36,7 +36,7 @@ import numpy as np
 import torch
 
 from human_oracle.scripted import DriverConfig
-from human_oracle.takeover import Takeover, TakeoverConfig, make_human, recording_meta
+from human_oracle.takeover import Takeover, TakeoverConfig, check_human_source, make_human, recording_meta
 
 from .agents.iddqn import IDDQNAgent, IDDQNConfig
 from .cli import run_cli
@@ -458,7 +458,9 @@ def config_from_args(args: argparse.Namespace) -> TrainConfig:
             if not math.isfinite(value):
                 raise ConfigError(f"--lambda-h {args.lambda_h!r}: give 'decay', 'adaptive' or a number in [0, 1]")
             over["lambda_h"] = {"schedule": "constant", "value": value}
-    return merge(cfg, over)
+    cfg = merge(cfg, over)
+    check_human_source(cfg.takeover)  # a bad recording or no pygame: fail before a run folder is created
+    return cfg
 
 
 def main_command(args: argparse.Namespace) -> int:

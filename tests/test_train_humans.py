@@ -198,3 +198,17 @@ def test_risk_gate_on_a_real_state_near_the_road_edge(offset_m: float) -> None:
         assert t.gate.last_reason == ("lateral" if offset_m else "")
     finally:
         env.close()
+
+
+def test_a_corrupted_recording_stops_a_new_run(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from human_oracle.recording import RecordingWriter
+
+    w = RecordingWriter(tmp_path / "rec", {"scenario": "residential", "seed": 0, "human": "keyboard",
+                                           "device": "keyboard", "mode": "free", "control_hz": 10.0})  # fmt: skip
+    w.close()
+    (tmp_path / "rec" / "chunk_000000.npz").write_bytes(b"PK\x03\x04 truncated")
+    rec = f"recorded:{tmp_path / 'rec'}"
+    assert main(["residential", "--preset", "tiny", "--out", str(tmp_path / "runs"), "--human", rec]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "chunk_000000.npz is corrupted or truncated" in err and len(err.splitlines()) == 1
+    assert not (tmp_path / "runs").exists()
