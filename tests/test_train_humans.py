@@ -63,7 +63,10 @@ def _check_accounting(run: Path, budget: int) -> dict[str, np.ndarray]:
 
 
 def test_risk_gated_takeover_within_budget_and_resume(tmp_path: Path) -> None:
-    run = _train(tmp_path, "--takeover", "risk", "--steps", "200", "--h-limit", "2", "--h-steps", "25")
+    save_toml(replace(TrainConfig.preset("tiny"), learning_starts=10**6), tmp_path / "cfg.toml")  # no updates: fast
+    runs = tmp_path / "runs"
+    run = _train(runs, "--config", str(tmp_path / "cfg.toml"), "--takeover", "risk", "--steps", "200", "--h-limit", "2",
+                 "--h-steps", "25")  # fmt: skip
     data = _check_accounting(run, budget=50)
     assert data["intervened"].any() and not data["intervened"].all()
     assert main(["--resume", str(run), "--steps", "400", "--no-progress"]) == 0
