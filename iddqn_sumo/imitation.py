@@ -30,7 +30,7 @@ import numpy as np
 import torch
 
 from human_oracle.gate import RiskGate
-from human_oracle.scripted import ScriptedDriver
+from human_oracle.takeover import make_human
 
 from .agents import build_agent
 from .agents.bc import BCAgent
@@ -72,9 +72,7 @@ class ImitationTrainer:
         self.frame_shape = (ObsConfig.channels_per_frame, obs.height_px, obs.width_px)
         torch.manual_seed(cfg.seed)
         self.agent: BCAgent = build_agent(cfg)
-        self.human = human or ScriptedDriver(
-            cfg.driver, ego=cfg.env.ego, obs=obs, step_length_s=cfg.env.sim.step_length_s
-        )
+        self.human = human or make_human(cfg.takeover, cfg.driver, self.env)
         self.gate = RiskGate(cfg.hg_dagger.gate)
         self.rng = np.random.default_rng(np.random.SeedSequence(cfg.seed).spawn(3)[2])
         self.step = 0
