@@ -1,0 +1,223 @@
+"""``python -m analysis report STUDY_OUT --out report/``: a Markdown and an HTML report of a study.
+
+The report holds every learning-curve figure (PNG), Table III with IQM and bootstrap intervals, the human-budget
+table, the EPM table and agreement rates (when the EPM ran), the cells, the configs used (the study TOML and every
+cell's TrainConfig, copied to ``report/configs/``), the git commit and the machine. It reads only the study's
+output folder.
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import html
+import importlib.metadata
+import os
+import platform
+import shutil
+import tomllib
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from iddqn_sumo.config import atomic_write_text
+from iddqn_sumo.errors import ConfigError
+from iddqn_sumo.study import git_commit
+
+from .figures import TITLES, learning_curve_figure, save_figure
+from .runs import episodes, groups, load_runs
+from .tables import HUMAN_COLUMNS, TABLE_III_COLUMNS, agreement_rates, epm_table, fmt, human_budget, table_iii
+
+FIGURE_ORDER = ("lambda", "methods", "ablation-pos", "ablation-sm", "ablation-hfreq")
+"""Groups in the order of the paper's figures; other groups follow."""
+
+Block = tuple[Any, ...]
+
+
+def _version(dist: str) -> str:
+    try:
+        return importlib.metadata.version(dist)
+    except importlib.metadata.PackageNotFoundError:
+        return "-"
+
+
+def machine() -> dict[str, str]:
+    """CPU, cores, RAM, OS and the versions of python, torch and SUMO of this machine."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    try:
+        ram = f"{os.sysconf('SC_PAGE_SIZE') * os.sysconf('SC_PHYS_PAGES') / 2**30:.1f} GiB"
+    except (ValueError, OSError, AttributeError):
+        ram = "-"
+    return {"cpu": cpu, "cores": str(os.cpu_count()), "ram": ram, "os": platform.platform(),
+            "python": platform.python_version(), "torch": _version("torch"),
+            "sumo": f"libsumo {_version('libsumo')}, eclipse-sumo {_version('eclipse-sumo')}"}  # fmt: skip
+
+
+def _rows(rows: list[dict[str, Any]], columns: tuple[str, ...]) -> list[list[str]]:
+    return [[fmt(r.get(c, float("nan"))) for c in columns] for r in rows]
+
+
+def build(study_out: Path, out: Path) -> list[Block]:
+    """Write the figures and configs under ``out`` and return the report's blocks."""
+    runs = load_runs(study_out)
+    if not runs:
+        raise ConfigError(f"{study_out} has no cell with a run folder yet; run the study first")
+    study_toml = study_out / "study.toml"
+    name = study_out.name
+    if study_toml.is_file():
+        name = tomllib.loads(study_toml.read_text(encoding="utf-8")).get("study", {}).get("name", name)
+    blocks: list[Block] = [("h1", f"Study report: {name}")]
+    info = machine()
+    commits = sorted({r.meta.get("commit", "") for r in runs} - {""})
+    blocks.append(("p", f"Generated {dt.datetime.now(dt.UTC).strftime('%Y-%m-%d %H:%M UTC')} from `{study_out}` "
+                        f"by commit `{git_commit() or 'unknown'}`; the runs were made by commit(s) "
+                        f"{', '.join(f'`{c}`' for c in commits) or 'unknown'}."))  # fmt: skip
+    blocks.append(("h2", "Machine"))
+    blocks.append(("table", ["", ""], [[k, v] for k, v in info.items()]))
+
+    blocks.append(("h2", "Cells"))
+    cell_rows = []
+    for r in runs:
+        e = episodes(r)
+        last = float(np.max(e["env_step"])) if "env_step" in e else float("nan")
+        cell_rows.append([r.cell, r.method, str(r.seed), "yes" if r.complete else "no",
+                          str(len(e.get("episode", []))), fmt(last)])  # fmt: skip
+    blocks.append(("table", ["cell", "method", "seed", "complete", "train episodes", "env steps"], cell_rows))
+
+    blocks.append(("h2", "Learning curves"))
+    (out / "figures").mkdir(parents=True, exist_ok=True)
+    present = groups(runs)
+    for g in [g for g in FIGURE_ORDER if g in present] + [g for g in present if g not in FIGURE_ORDER]:
+        path = save_figure(learning_curve_figure(runs, g), out / "figures" / f"curves_{g}.png")
+        blocks.append(("h3", TITLES.get(g, g)))
+        blocks.append(("img", f"figures/{path.name}", TITLES.get(g, g)))
+    blocks.append(("p", "Lines: mean over seeds of the mean return of the last 10 training episodes; bands: 95 % "
+                        "percentile bootstrap over seeds (10,000 resamples)."))  # fmt: skip
+
+    blocks.append(("h2", "Table III: evaluation returns"))
+    blocks.append(
+        (
+            "p",
+            "Greedy policy, evaluation episodes of all seeds pooled: mean ± std (population), IQM "
+            "with a 95 % percentile bootstrap interval stratified by seed (10,000 resamples), success "
+            "and crash rates. residential = the paper's training env, coastal = its testing env.",
+        )
+    )
+    t3 = table_iii(runs)
+    for r in t3:
+        r["mean"] = f"{r['mean']:.1f} ± {r['std']:.1f}"
+    blocks.append(("table", ["variant", "env", "seeds", "episodes", "mean ± std", "IQM", "IQM 95 % CI low",
+                             "IQM 95 % CI high", "success", "crashes"],
+                   _rows(t3, tuple(c for c in TABLE_III_COLUMNS if c != "std"))))  # fmt: skip
+
+    blocks.append(("h2", "Human budget"))
+    blocks.append(
+        (
+            "p",
+            "Means over seeds: env steps trained, steps the human drove (intervention windows or "
+            "expert takeovers) and their fraction, interventions used, takeovers and expert-labelled "
+            "steps (HG-DAgger). '-' = not recorded for the method.",
+        )
+    )
+    blocks.append(("table", ["variant", "seeds", "env steps", "human steps", "human fraction", "interventions",
+                             "takeovers", "expert steps"], _rows(human_budget(runs), HUMAN_COLUMNS)))  # fmt: skip
+
+    blocks.append(("h2", "Evaluation Prediction Module"))
+    epm = epm_table(runs)
+    if epm:
+        cols = ("label", "metric", "seeds", "mean", "std")
+        blocks.append(("table", ["variant", "metric", "seeds", "mean", "std"], _rows(epm, cols)))
+        agree = agreement_rates(runs)
+        blocks.append(("h3", "Agreement rates"))
+        if agree:
+            blocks.append(("table", ["variant", "metric", "seeds", "mean", "std"], _rows(agree, cols)))
+        else:
+            blocks.append(("p", "The EPM summaries hold no agreement rates."))
+    else:
+        blocks.append(("p", "No run has `epm/summary.json`: the EPM stage has not run (or is not installed)."))
+
+    blocks.append(("h2", "Configs used"))
+    (out / "configs").mkdir(parents=True, exist_ok=True)
+    if study_toml.is_file():
+        shutil.copyfile(study_toml, out / "configs" / "study.toml")
+        blocks.append(("p", "The study definition ([configs/study.toml](configs/study.toml)):"))
+        blocks.append(("code", study_toml.read_text(encoding="utf-8")))
+    links = []
+    for r in runs:
+        cfg = r.run_dir / "config.toml"
+        if cfg.is_file():
+            shutil.copyfile(cfg, out / "configs" / f"{r.cell}.toml")
+            links.append(f"[{r.cell}](configs/{r.cell}.toml)")
+    blocks.append(("p", "Each cell's resolved TrainConfig: " + ", ".join(links)))
+    return blocks
+
+
+def to_markdown(blocks: list[Block]) -> str:
+    out = []
+    for b in blocks:
+        kind = b[0]
+        if kind in ("h1", "h2", "h3"):
+            out.append("#" * int(kind[1]) + " " + b[1])
+        elif kind == "p":
+            out.append(b[1])
+        elif kind == "img":
+            out.append(f"![{b[2]}]({b[1]})")
+        elif kind == "code":
+            out.append("```toml\n" + b[1].rstrip("\n") + "\n```")
+        elif kind == "table":
+            head, rows = b[1], b[2]
+            lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+            lines += ["| " + " | ".join(c.replace("|", "\\|") for c in row) + " |" for row in rows]
+            out.append("\n".join(lines))
+    return "\n\n".join(out) + "\n"
+
+
+def _inline(text: str) -> str:
+    """Escape, then turn `code` and [text](link) into HTML."""
+    import re
+
+    t = html.escape(text, quote=False)
+    t = re.sub(r"`([^`]*)`", r"<code>\1</code>", t)
+    return re.sub(r"\[([^\]]*)\]\(([^)]*)\)", r'<a href="\2">\1</a>', t)
+
+
+def to_html(blocks: list[Block]) -> str:
+    title = next((b[1] for b in blocks if b[0] == "h1"), "report")
+    out = [f"<!doctype html>\n<html><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
+           "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}"
+           "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}pre{background:#f4f4f4;padding:8px}"
+           "</style></head><body>"]  # fmt: skip
+    for b in blocks:
+        kind = b[0]
+        if kind in ("h1", "h2", "h3"):
+            out.append(f"<{kind}>{html.escape(b[1])}</{kind}>")
+        elif kind == "p":
+            out.append(f"<p>{_inline(b[1])}</p>")
+        elif kind == "img":
+            out.append(f"<p><img src='{html.escape(b[1])}' alt='{html.escape(b[2])}'></p>")
+        elif kind == "code":
+            out.append(f"<pre>{html.escape(b[1])}</pre>")
+        elif kind == "table":
+            head = "".join(f"<th>{html.escape(h)}</th>" for h in b[1])
+            rows = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>" for row in b[2])
+            out.append(f"<table><tr>{head}</tr>{rows}</table>")
+    out.append("</body></html>")
+    return "\n".join(out) + "\n"
+
+
+def write_report(study_out: str | Path, out: str | Path) -> tuple[Path, Path]:
+    """Write ``out/report.md``, ``out/report.html``, ``out/figures/*.png`` and ``out/configs/``."""
+    study_out, out = Path(study_out), Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    blocks = build(study_out, out)
+    md, page = out / "report.md", out / "report.html"
+    atomic_write_text(md, to_markdown(blocks))
+    atomic_write_text(page, to_html(blocks))
+    return md, page

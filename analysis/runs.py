@@ -1,0 +1,133 @@
+"""Reading a study's output: the cells the runner wrote and the run folders inside them.
+
+Everything the analysis shows comes from these files only: ``cells/{cell}/cell.json`` (the runner's label of the
+cell: variant, method, seed, figure groups) and the run folder's ``metrics/episodes.csv``,
+``metrics/iterations.csv``, ``eval/{scenario}/episodes.csv`` and ``epm/summary.json``. Columns are read by name;
+extra columns are ignored and optional ones may be missing.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from iddqn_sumo.errors import ConfigError
+
+
+@dataclass(frozen=True)
+class Run:
+    """One cell of a study: a training run with its evaluations."""
+
+    cell: str
+    """Cell id (``{variant}__s{seed}``)."""
+    variant: str
+    """Variant name."""
+    label: str
+    """Legend text."""
+    method: str
+    """Train method."""
+    seed: int
+    """Seed."""
+    groups: tuple[str, ...]
+    """Figures / tables the variant appears in."""
+    run_dir: Path
+    """The run folder."""
+    complete: bool = False
+    """Whether the runner marked the cell complete."""
+    meta: dict[str, Any] = field(default_factory=dict)
+    """The whole cell.json."""
+
+
+def _number(text: str) -> float | str:
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def read_csv(path: Path) -> dict[str, np.ndarray]:
+    """A CSV file as columns: numeric columns as float arrays, others as string arrays; {} if absent or empty."""
+    if not path.is_file():
+        return {}
+    with path.open(newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    if not rows:
+        return {}
+    out: dict[str, np.ndarray] = {}
+    for key in rows[0]:
+        values = [r.get(key) or "" for r in rows]
+        parsed = [_number(v) for v in values]
+        if all(isinstance(v, float) for v in parsed):
+            out[key] = np.asarray(parsed, dtype=float)
+        else:
+            out[key] = np.asarray(values, dtype=str)
+    return out
+
+
+def episodes(run: Run) -> dict[str, np.ndarray]:
+    """The training episodes (``metrics/episodes.csv``)."""
+    return read_csv(run.run_dir / "metrics" / "episodes.csv")
+
+
+def iterations(run: Run) -> dict[str, np.ndarray]:
+    """The imitation iterations (``metrics/iterations.csv``, bc / hg-dagger only)."""
+    return read_csv(run.run_dir / "metrics" / "iterations.csv")
+
+
+def eval_episodes(run: Run, scenario: str) -> dict[str, np.ndarray]:
+    """The greedy evaluation episodes on ``scenario`` ({} if not evaluated)."""
+    return read_csv(run.run_dir / "eval" / scenario / "episodes.csv")
+
+
+def epm_summary(run: Run) -> dict[str, Any] | None:
+    """``epm/summary.json`` of the run, or None when the EPM has not run."""
+    path = run.run_dir / "epm" / "summary.json"
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def load_runs(study_out: str | Path) -> list[Run]:
+    """Every cell of a study output folder that has a run folder, in cell order."""
+    root = Path(study_out) / "cells"
+    if not root.is_dir():
+        raise ConfigError(f"{study_out} is not a study output folder (no cells/); give the --out of a study run")
+    runs = []
+    for cell_dir in sorted(p for p in root.iterdir() if p.is_dir()):
+        meta_path = cell_dir / "cell.json"
+        run_root = cell_dir / "run"
+        folders = sorted(p for p in run_root.iterdir() if p.is_dir()) if run_root.is_dir() else []
+        if not meta_path.is_file() or not folders:
+            continue
+        meta = json.loads(meta_path.read_text())
+        runs.append(
+            Run(cell=meta["cell"], variant=meta["variant"], label=meta.get("label") or meta["variant"],
+                method=meta["method"], seed=int(meta["seed"]), groups=tuple(meta.get("groups", ())),
+                run_dir=folders[0], complete=(cell_dir / "complete.json").is_file(), meta=meta)
+        )  # fmt: skip
+    return runs
+
+
+def variants(runs: list[Run], group: str | None = None) -> list[str]:
+    """Variant names in first-seen order (only those in ``group`` if given)."""
+    seen: list[str] = []
+    for r in runs:
+        if (group is None or group in r.groups) and r.variant not in seen:
+            seen.append(r.variant)
+    return seen
+
+
+def of_variant(runs: list[Run], variant: str) -> list[Run]:
+    """The runs (seeds) of one variant."""
+    return [r for r in runs if r.variant == variant]
+
+
+def groups(runs: list[Run]) -> list[str]:
+    """Every figure group used, in first-seen order."""
+    seen: list[str] = []
+    for r in runs:
+        seen += [g for g in r.groups if g not in seen]
+    return seen
