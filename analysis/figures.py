@@ -62,3 +62,13 @@ def save_figure(fig: Any, path: Path) -> Path:
     plt.close(fig)
     atomic_write_bytes(path, buf.getvalue())
     return path
+
+
+def png_bytes(fig: Any) -> bytes:
+    """``fig`` as PNG bytes (for notebooks: ``IPython.display.Image(png_bytes(fig))``); closes it."""
+    import io
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    plt.close(fig)
+    return buf.getvalue()

@@ -118,3 +118,10 @@ def fmt(value: Any) -> str:
             return "-"
         return f"{value:,.0f}" if abs(value) >= 1000 else f"{value:.3g}" if abs(value) < 1 else f"{value:.1f}"
     return str(value)
+
+
+def markdown(rows: list[dict[str, Any]], columns: tuple[str, ...]) -> str:
+    """``rows`` as a Markdown table of ``columns`` (cells through :func:`fmt`)."""
+    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+    lines += ["| " + " | ".join(fmt(r.get(c, math.nan)) for c in columns) + " |" for r in rows]
+    return "\n".join(lines)

@@ -289,6 +289,14 @@ class Runner:
                     raise ConfigError(f"{run} has files but no config.toml; remove it to restart this cell")
                 run.rmdir()  # killed between train's mkdir and its config write: nothing in it
                 run = None
+            if run is not None and not (run / "checkpoints" / "latest.pt").is_file():
+                # killed before the first checkpoint: train cannot resume it (and would drop every record after
+                # the missing checkpoint anyway); keep it aside and start the cell's training afresh
+                aside = cell_dir / "discarded" / f"{run.name}.{time.strftime('%Y%m%d-%H%M%S')}"
+                aside.parent.mkdir(parents=True, exist_ok=True)
+                run.rename(aside)
+                self.say(f"{cell.id} train: {run.name} had no checkpoint yet; moved to {aside}, starting afresh")
+                run = None
             if run is not None:
                 return [[py, "-m", "iddqn_sumo.train", "--resume", str(run), "--no-progress"]]
             argv = [py, "-m", "iddqn_sumo.train", self.study.train_scenario, "--config", str(cell_dir / "train.toml"),

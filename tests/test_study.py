@@ -1,0 +1,183 @@
+"""The study runner: definitions, cells, and a tiny study that survives a SIGKILL mid-way."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from iddqn_sumo import study as st
+from iddqn_sumo.errors import ConfigError
+
+ROOT = Path(__file__).resolve().parent.parent
+
+TINY = """
+[study]
+name = "tiny"
+preset = "tiny"
+steps = 250
+seeds = [0]
+eval_scenarios = ["residential"]
+eval_episodes = 1
+epm = false
+[study.config]
+learning_starts = 100
+checkpoint_every = 1000
+[[variants]]
+name = "ddqn"
+method = "ddqn"
+groups = ["methods"]
+[[variants]]
+name = "iddqn-1.0"
+method = "iddqn"
+lambda_h = "1.0"
+groups = ["lambda"]
+steps = 400
+config = { interventions = { h_freq = 200, h_steps = 50 }, checkpoint_every = 100 }
+"""
+
+
+def _write(tmp: Path, text: str, name: str = "s.toml") -> Path:
+    p = tmp / name
+    p.write_text(text)
+    return p
+
+
+def test_repository_studies_load() -> None:
+    paper = st.load_study(ROOT / "studies" / "paper.toml")
+    names = [v.name for v in paper.variants]
+    for v in ("iddqn-decay", "iddqn-1.0", "iddqn-0.5", "iddqn-adaptive", "ddqn", "dqfd", "hg-dagger", "bc"):
+        assert v in names
+    assert len(st.cells(paper)) == len(names) * 5 and paper.eval_episodes == 100
+    by = {c.id: c for c in st.cells(paper)}
+    assert st.train_config(paper, by["abl-delta-0.1__s3"]).env.reward.delta == 0.1
+    assert st.train_config(paper, by["abl-xi-1.0__s0"]).env.reward.xi == 1.0
+    hf = st.train_config(paper, by["abl-hfreq-x2__s0"]).interventions
+    assert (hf.h_freq, hf.h_limit) == (10_000, 10)  # twice as often, twice the budget
+    assert st.train_config(paper, by["ddqn__s4"]).seed == 4
+    smoke = st.load_study(ROOT / "studies" / "smoke.toml")
+    assert {v.method for v in smoke.variants} == {"iddqn", "ddqn", "dqfd", "bc", "hg-dagger"}
+    assert len(smoke.seeds) >= 2
+
+
+def test_stages() -> None:
+    s = st.load_study(ROOT / "studies" / "paper.toml")
+    by = {c.id: c for c in st.cells(s)}
+    assert st.stage_names(s, by["iddqn-decay__s0"]) == ["train", "eval-residential", "eval-coastal", "epm-train",
+                                                          "epm-evaluate"]  # fmt: skip
+    assert st.stage_names(s, by["bc__s0"]) == ["train", "eval-residential", "eval-coastal"]
+
+
+@pytest.mark.parametrize(
+    "text,match",
+    [
+        ("[study]\nsteps = 10\n", "at least one"),
+        ("[study]\n[[variants]]\nname = 'a'\nmethod = 'nope'\n", "cell a__s0.*unknown method"),
+        ("[study]\n[[variants]]\nname = 'a'\nconfig = { env = { reward = { delt = 1 } } }\n", "unknown config key"),
+        ("[study]\n[[variants]]\nname = 'a'\n[[variants]]\nname = 'a'\n", "unique"),
+        ("[study]\n[[variants]]\nname = 'a/b'\n", "variant name"),
+        ("[study]\nbogus = 1\n[[variants]]\nname = 'a'\n", "unknown config key"),
+        ("[study\n", "not valid TOML"),
+    ],
+)
+def test_bad_studies(tmp_path: Path, text: str, match: str) -> None:
+    with pytest.raises(ConfigError, match=match):
+        st.load_study(_write(tmp_path, text))
+
+
+def test_cli_bad_study_one_line(tmp_path: Path) -> None:
+    p = _write(tmp_path, "[study]\n[[variants]]\nname = 'a'\nmethod = 'nope'\n")
+    r = subprocess.run([sys.executable, "-m", "iddqn_sumo.study", "run", str(p), "--out", str(tmp_path / "o")],
+                       capture_output=True, text=True, cwd=ROOT)  # fmt: skip
+    assert r.returncode == 2 and r.stderr.startswith("error:") and r.stderr.count("\n") == 1
+    assert not (tmp_path / "o").exists()
+
+
+def test_epm_stage_skipped_when_not_installed(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    s = st.load_study(_write(tmp_path, TINY.replace("epm = false", "epm = true")))
+    cell = [c for c in st.cells(s) if c.variant.method == "iddqn"][0]
+    cdir = tmp_path / "out" / "cells" / cell.id
+    (cdir / "run" / "residential__iddqn__0__x").mkdir(parents=True)
+    runner = st.Runner(s, tmp_path / "out", log=lambda line: None)
+    monkeypatch.setattr(st, "epm_available", lambda: False)
+    assert runner._commands(cell, "epm-train", cdir) is None
+    monkeypatch.setattr(st, "epm_available", lambda: True)
+    assert runner._commands(cell, "epm-evaluate", cdir)[0][-2:] == [
+        "evaluate",
+        str(cdir / "run" / "residential__iddqn__0__x"),
+    ]
+
+
+def test_another_study_in_the_same_out_is_refused(tmp_path: Path) -> None:
+    a = _write(tmp_path, TINY, "a.toml")
+    b = _write(tmp_path, TINY.replace('name = "tiny"', 'name = "other"'), "b.toml")
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "study.toml").write_text(b.read_text())
+    with pytest.raises(ConfigError, match="another study"):
+        st.run_study(st.load_study(a), a, tmp_path / "out")
+
+
+def _mtimes(cell_dir: Path) -> dict[str, int]:
+    return {str(p.relative_to(cell_dir)): p.stat().st_mtime_ns for p in sorted(cell_dir.rglob("*")) if p.is_file()
+            and "logs" not in p.parts and p.name != "cell.json"}  # fmt: skip
+
+
+@pytest.mark.sumo
+def test_killed_study_completes_only_the_missing_cell(tmp_path: Path) -> None:
+    spec = _write(tmp_path, TINY)
+    out = tmp_path / "out"
+    argv = [sys.executable, "-m", "iddqn_sumo.study", "run", str(spec), "--out", str(out), "--jobs", "1"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    log = (tmp_path / "first.log").open("wb")
+    proc = subprocess.Popen(argv, cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    first, second = out / "cells" / "ddqn__s0", out / "cells" / "iddqn-1.0__s0"
+    deadline = time.monotonic() + 240
+    try:
+        # kill the whole process group (runner and its train child) once the second cell's training has written
+        # its first checkpoint (step 100 of 400)
+        while not list((second / "run").glob("*/checkpoints/latest.pt")):
+            assert proc.poll() is None, (tmp_path / "first.log").read_text()
+            assert time.monotonic() < deadline, "the study did not reach its second cell"
+            time.sleep(0.05)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert (first / "complete.json").is_file() and not (second / "complete.json").exists()
+    before = _mtimes(first)
+
+    r = subprocess.run(argv, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert (second / "complete.json").is_file()
+    assert _mtimes(first) == before  # the complete cell was not touched again
+    assert "ddqn__s0" not in r.stdout  # and not even started
+    assert "iddqn-1.0__s0 train start" in r.stdout and "iddqn-1.0__s0 eval-residential done in" in r.stdout
+    run = st.find_run(second)
+    from iddqn_sumo.train import load_checkpoint
+
+    assert int(load_checkpoint(run / "checkpoints" / "latest.pt")["step"]) == 400
+    assert "--resume" in (second / "logs" / "train.log").read_text()  # continued, not restarted
+    assert not (second / "discarded").exists()
+    summary = json.loads((run / "eval" / "residential" / "summary.json").read_text())
+    assert summary["episodes"] == 1
+    # a third run has nothing to do
+    r = subprocess.run(argv, cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "start" not in r.stdout.replace("study tiny", "") and "2 complete" in r.stdout
+
+
+@pytest.mark.sumo
+def test_ray_runs_the_same_cells(tmp_path: Path) -> None:
+    pytest.importorskip("ray")
+    spec = _write(tmp_path, TINY.replace("seeds = [0]", "seeds = [0]\n").split('[[variants]]\nname = "iddqn')[0])
+    out = tmp_path / "out"
+    argv = [sys.executable, "-m", "iddqn_sumo.study", "run", str(spec), "--out", str(out), "--ray", "local"]
+    r = subprocess.run(argv, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)}, capture_output=True, text=True,
+                       timeout=300)  # fmt: skip
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert (out / "cells" / "ddqn__s0" / "complete.json").is_file()
+    assert (st.find_run(out / "cells" / "ddqn__s0") / "eval" / "residential" / "summary.json").is_file()
