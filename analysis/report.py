@@ -75,7 +75,7 @@ def build(study_out: Path, out: Path) -> list[Block]:
         name = tomllib.loads(study_toml.read_text(encoding="utf-8")).get("study", {}).get("name", name)
     blocks: list[Block] = [("h1", f"Study report: {name}")]
     info = machine()
-    commits = sorted({r.meta.get("commit", "") for r in runs} - {""})
+    commits = sorted({c for r in runs for c in r.meta.get("commits", [])})
     blocks.append(("p", f"Generated {dt.datetime.now(dt.UTC).strftime('%Y-%m-%d %H:%M UTC')} from `{study_out}` "
                         f"by commit `{git_commit() or 'unknown'}`; the runs were made by commit(s) "
                         f"{', '.join(f'`{c}`' for c in commits) or 'unknown'}."))  # fmt: skip

@@ -345,8 +345,10 @@ class Runner:
             save_toml(cfg, cell_dir / "train.toml")
         meta = {"cell": cell.id, "variant": cell.variant.name, "label": cell.variant.label or cell.variant.name,
                 "method": cell.variant.method, "lambda_h": cell.variant.lambda_h, "seed": cell.seed,
-                "steps": cell.steps, "groups": list(cell.variant.groups), "config": cell.variant.config,
-                "commit": git_commit()}  # fmt: skip
+                "steps": cell.steps, "groups": list(cell.variant.groups), "config": cell.variant.config}  # fmt: skip
+        old = json.loads((cell_dir / "cell.json").read_text()) if (cell_dir / "cell.json").is_file() else {}
+        commits = list(old.get("commits", []))  # every commit that ran a stage of this cell, oldest first
+        meta["commits"] = commits + [c for c in [git_commit()] if c and c not in commits]
         atomic_write_text(cell_dir / "cell.json", json.dumps(meta, indent=2) + "\n")
         stages: dict[str, str] = {}
         for stage in stage_names(self.study, cell):

@@ -53,7 +53,7 @@ def make_study(root: Path, variants: dict[str, tuple[str, list[str], str]] | Non
             cdir = root / "cells" / cell
             run = cdir / "run" / f"residential__{method}__{seed}__20260101-000000"
             meta = {"cell": cell, "variant": name, "label": label, "method": method, "seed": seed,
-                    "groups": groups, "commit": "abc123"}  # fmt: skip
+                    "groups": groups, "commits": ["abc123"]}  # fmt: skip
             run.mkdir(parents=True)
             (cdir / "cell.json").write_text(json.dumps(meta))
             (cdir / "complete.json").write_text("{}")
