@@ -339,6 +339,8 @@ class Runner:
         done_path = cell_dir / "complete.json"
         if done_path.is_file():
             return {"cell": cell.id, "status": "complete", "skipped": True}
+        if self.stop.is_set():
+            return {"cell": cell.id, "status": "interrupted"}
         (cell_dir / "stages").mkdir(parents=True, exist_ok=True)
         cfg = train_config(self.study, cell)
         if not (cell_dir / "train.toml").is_file():
