@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import csv
 import json
+import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -91,7 +92,7 @@ def epm_summary(run: Run) -> dict[str, Any] | None:
 
 
 def load_runs(study_out: str | Path) -> list[Run]:
-    """Every cell of a study output folder that has a run folder, in cell order."""
+    """Every cell of a study output folder that has a run folder, in the study's order of variants and seeds."""
     root = Path(study_out) / "cells"
     if not root.is_dir():
         raise ConfigError(f"{study_out} is not a study output folder (no cells/); give the --out of a study run")
@@ -108,6 +109,10 @@ def load_runs(study_out: str | Path) -> list[Run]:
                 method=meta["method"], seed=int(meta["seed"]), groups=tuple(meta.get("groups", ())),
                 run_dir=folders[0], complete=(cell_dir / "complete.json").is_file(), meta=meta)
         )  # fmt: skip
+    study_toml = Path(study_out) / "study.toml"
+    if study_toml.is_file():  # the study's own order of variants (then seeds), not the folders' alphabetical one
+        order = [v.get("name") for v in tomllib.loads(study_toml.read_text(encoding="utf-8")).get("variants", [])]
+        runs.sort(key=lambda r: (order.index(r.variant) if r.variant in order else len(order), r.seed))
     return runs
 
 

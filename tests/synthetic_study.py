@@ -46,7 +46,9 @@ def make_study(root: Path, variants: dict[str, tuple[str, list[str], str]] | Non
     """Write the study folder under ``root`` and return it."""
     variants = variants or VARIANTS
     (root / "cells").mkdir(parents=True, exist_ok=True)
-    (root / "study.toml").write_text('[study]\nname = "synthetic"\n')
+    (root / "study.toml").write_text(
+        '[study]\nname = "synthetic"\n' + "".join(f'[[variants]]\nname = "{name}"\n' for name in variants)
+    )  # the study's order, not the alphabetical one
     for vi, (name, (method, groups, label)) in enumerate(variants.items()):
         for seed in SEEDS:
             cell = f"{name}__s{seed}"

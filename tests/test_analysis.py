@@ -76,7 +76,8 @@ def study(tmp_path: Path) -> Path:
 def test_load_runs(study: Path) -> None:
     rs = runs.load_runs(study)
     assert len(rs) == len(VARIANTS) * len(SEEDS) and all(r.complete for r in rs)
-    assert set(runs.variants(rs, "lambda")) == {"iddqn-decay", "iddqn-1.0"}
+    assert runs.variants(rs, "lambda") == ["iddqn-decay", "iddqn-1.0"]
+    assert runs.variants(rs) == list(VARIANTS) and [r.seed for r in rs[:2]] == [0, 1]
     e = runs.episodes(rs[0])
     assert e["crash_kind"][0] == "offroad" and e["return"].dtype == float
     with pytest.raises(Exception, match="not a study output folder"):
