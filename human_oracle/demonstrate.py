@@ -30,12 +30,19 @@ def make_parser() -> argparse.ArgumentParser:
 
 
 def record_demonstrations(
-    env: Any, human: Any, store_dir: Path, steps: int, seed: int, store_chunk: int = 1_000, progress: bool = True
+    env: Any,
+    human: Any,
+    store_dir: Path,
+    steps: int,
+    seed: int,
+    store_chunk: int = 1_000,
+    progress: bool = True,
+    stop: Any = None,
 ) -> tuple[int, int]:
     """Let ``human`` drive ``env`` for ``steps`` transitions into a store at ``store_dir``; (episodes, successes).
 
     Every transition has ``a_agent = a_human`` = the expert's action and ``intervened`` true. The last episode may
-    stop unfinished at ``steps``.
+    stop unfinished at ``steps``. ``stop()``, checked every step, ends the recording early.
     """
     from tqdm import tqdm
 
@@ -51,6 +58,8 @@ def record_demonstrations(
         store.record_reset(episode, env, obs)
         human.reset()
         for n in range(1, steps + 1):
+            if stop is not None and stop():
+                break
             a = int(human.act(obs, info))
             obs, r, term, trunc, info = env.step(a)
             store.record_step(env, obs, r, term, trunc, info, episode=episode, env_step=n, a_agent=a, a_human=a,

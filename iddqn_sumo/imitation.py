@@ -166,7 +166,9 @@ class ImitationTrainer:
                 print(f"  fit {self.iteration + 1}: epoch {h['epoch']:.0f} train {h['train_loss']:.3f} "
                       f"held-out {h['val_loss']:.3f} ({h['val_accuracy']:.0%})", file=sys.stderr)  # fmt: skip
 
-        result = self.agent.fit(data, self.rng, progress=show)
+        result = self.agent.fit(data, self.rng, progress=show, stop=lambda: self._stop)
+        if result["stopped"]:  # Ctrl-C: no checkpoint; --resume refits from the last completed one
+            return
         self.iteration += 1
         self.data_steps = len(data)
         row = {
@@ -250,7 +252,9 @@ class ImitationTrainer:
         self._bar = None
         self._t0 = time.perf_counter()
         try:
-            self.demos = ensure_demonstrations(cfg, self.dir, self.env, self.human)
+            self.demos = ensure_demonstrations(cfg, self.dir, self.env, self.human, stop=lambda: self._stop)
+            if self._stop:
+                return self.dir
             if self.iteration < 0:
                 self._fit(None, tb, progress)
             n_iter = cfg.hg_dagger.iterations if cfg.method == "hg-dagger" else 0

@@ -277,8 +277,13 @@ def check_demos(path: str | Path) -> Path:
     return folder
 
 
-def ensure_demonstrations(cfg: TrainConfig, run_dir: Path, env: DrivingEnv, human: Any) -> StoreDataset:
-    """The run's demonstrations: ``cfg.demos`` if given, else ``RUN/demos/`` (recorded now if not complete)."""
+def ensure_demonstrations(
+    cfg: TrainConfig, run_dir: Path, env: DrivingEnv, human: Any, stop: Any = None
+) -> StoreDataset:
+    """The run's demonstrations: ``cfg.demos`` if given, else ``RUN/demos/`` (recorded now if not complete).
+
+    ``stop()`` ends a recording early; the folder is then left unmarked and is recorded again on resume.
+    """
     if cfg.demos:
         folder = check_demos(cfg.demos)
     else:
@@ -290,8 +295,10 @@ def ensure_demonstrations(cfg: TrainConfig, run_dir: Path, env: DrivingEnv, huma
 
             episodes, successes = record_demonstrations(
                 env, human, folder / "store", cfg.n_demos, seed=cfg.seed + DEMO_SEED_OFFSET,
-                store_chunk=cfg.store_chunk, progress=sys.stderr.isatty(),
+                store_chunk=cfg.store_chunk, progress=sys.stderr.isatty(), stop=stop,
             )  # fmt: skip
+            if stop is not None and stop():
+                return StoreDataset(folder / "store", light=cfg.env.light, stack=cfg.env.obs.frames)
             atomic_write_bytes(
                 folder / DEMOS_DONE,
                 json.dumps({"transitions": cfg.n_demos, "episodes": episodes, "successes": successes}).encode(),

@@ -137,8 +137,11 @@ class BCAgent:
             hits += int((logits.argmax(1) == y).sum())
         return loss / max(len(idx), 1), hits / max(len(idx), 1)
 
-    def fit(self, data: Labelled, rng: np.random.Generator, progress: Any = None) -> dict[str, Any]:
-        """Train on ``data`` with a held-out split by episode and early stopping; keeps the best weights."""
+    def fit(self, data: Labelled, rng: np.random.Generator, progress: Any = None, stop: Any = None) -> dict[str, Any]:
+        """Train on ``data`` with a held-out split and early stopping; keeps the best weights.
+
+        ``stop()`` (checked between batches) ends the fit early; the result then has ``stopped`` true.
+        """
         cfg = self.cfg
         # 1. split by episode
         train_idx, val_idx = split_blocks(data.episodes(), cfg.val_fraction, rng, cfg.block)
@@ -151,6 +154,8 @@ class BCAgent:
             losses = []
             self.policy.train()
             for k in range(0, len(order), cfg.batch_size):
+                if stop is not None and stop():
+                    return {"stopped": True, "epochs": len(history), "history": history}
                 losses.append(self.update(data.batch(np.sort(order[k : k + cfg.batch_size]))))
             # 3. held-out loss, best weights, early stopping
             self.policy.eval()
@@ -169,7 +174,7 @@ class BCAgent:
         val_loss, val_acc = self.evaluate(data, val_idx)
         return {
             "epochs": len(history), "best_epoch": best[2], "val_loss": val_loss, "val_accuracy": val_acc,
-            "train_size": int(len(train_idx)), "val_size": int(len(val_idx)), "history": history,
+            "train_size": int(len(train_idx)), "val_size": int(len(val_idx)), "history": history, "stopped": False,
         }  # fmt: skip
 
     def state_dict(self) -> dict[str, object]:
