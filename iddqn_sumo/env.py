@@ -21,9 +21,12 @@ Spaces
 
 Episodes end as *terminated* on a crash (failure: off-road, a vehicle, a parked car or an animal) or once the
 return exceeds ``reward.success_return`` (success), and as *truncated* at ``max_episode_steps`` or at the end of the
-route. ``info`` holds ``crashed``, ``crash_kind``, ``success``, ``reward_parts``, ``distance_to_route``,
-``route_progress_m``, ``intervened`` and ``human_action`` (always False / -1 here: interventions are the training
-loop's business), and, for scripted humans, the route ahead and nearby obstacles in the ego frame.
+route, or when SUMO fails mid-step (``truncation_reason = 'sumo_error'``, the reason in ``info['sumo_error']``;
+the simulation is closed and started again, so the next ``reset`` works; a fault during ``reset`` restarts SUMO
+and sets the same episode up again). ``info`` holds ``crashed``, ``crash_kind``, ``success``, ``reward_parts``,
+``distance_to_route``, ``route_progress_m``, ``intervened`` and ``human_action`` (always False / -1 here:
+interventions are the training loop's business), and, for scripted humans, the route ahead and nearby obstacles in
+the ego frame.
 
 Determinism: the same seed and the same actions give identical observations, rewards and infos (SUMO is seeded
 from the episode seed, and every random choice of the env comes from a generator seeded the same way).
@@ -44,7 +47,7 @@ from gymnasium import spaces
 from . import dynamics
 from .animals import Animals
 from .config import EnvConfig
-from .errors import ConfigError
+from .errors import ConfigError, SumoFault
 from .geometry import box_corners, boxes_overlap, world_to_local, wrap_angle
 from .observation import LIGHTS, Rasterizer
 from .reward import step_reward
@@ -150,6 +153,16 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
     ) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         super().reset(seed=seed)
         self._episode_seed = int(self.np_random.integers(0, 2**31 - 1))
+        try:
+            return self._start_episode()
+        except SumoFault as e:  # restart SUMO and set the same episode up again (nothing drawn from SUMO)
+            self.sim.restart(self._episode_seed)
+            obs, info = self._start_episode()
+            info["sumo_error"] = str(e)
+            return obs, info
+
+    def _start_episode(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+        """Set up the episode of ``self._episode_seed`` (all of reset after drawing the seed)."""
         rng = np.random.default_rng(self._episode_seed)
         self._rng = rng
         cfg = self.cfg
@@ -207,11 +220,14 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         # simulate
         dt = cfg.sim.step_length_s
         self.ego = dynamics.step(self.ego, math.radians(steer_deg), dt, cfg.ego)
-        self._place_ego()
-        self.sim.step()
-        self._bg = self.sim.background_states()
-        self._yield_to_ego()
-        self._spawn_background(self._rng, initial=False)
+        try:
+            self._place_ego()
+            self.sim.step()
+            self._bg = self.sim.background_states()
+            self._yield_to_ego()
+            self._spawn_background(self._rng, initial=False)
+        except SumoFault as e:
+            return self._after_fault(e)
         self.animals.step(dt, self._rng, self.route, self._route_index, WAYPOINT_SPACING_M)
         self._gather_obstacles()
         self._steps += 1
@@ -238,6 +254,24 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         info = self._info(crashed=crashed, crash_kind=crash_kind, success=success, parts=parts, dist=dist)
         info["truncation_reason"] = reason
         return self._obs(), float(reward), terminated, truncated, info
+
+    def _after_fault(self, error: SumoFault) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
+        """End the episode as truncated after SUMO failed mid-step, with SUMO restarted for the next reset.
+
+        The observation is a valid one: the ego at its new pose (the bicycle model already moved it), the obstacles
+        as last seen, a newly rendered frame; reward 0. ``info['truncation_reason']`` is ``'sumo_error'`` and
+        ``info['sumo_error']`` the reason.
+        """
+        self.sim.restart(self._episode_seed)
+        self._steps += 1
+        dist = self._update_route_index()
+        self._frames.append(self._render_frame())
+        self._done = True
+        parts = {"r_pos": 0.0, "r_sm": 0.0, "r_cr": 0.0}
+        info = self._info(crashed=False, crash_kind="", success=False, parts=parts, dist=dist)
+        info["truncation_reason"] = "sumo_error"
+        info["sumo_error"] = str(error)
+        return self._obs(), 0.0, False, True, info
 
     def render(self) -> np.ndarray | None:  # type: ignore[override]
         if self.render_mode != "rgb_array" or self.ego is None or self.route is None:

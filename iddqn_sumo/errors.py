@@ -24,3 +24,7 @@ class ScenarioError(IddqnSumoError, ValueError):
 
 class SimulationError(IddqnSumoError, RuntimeError):
     """The SUMO simulation cannot be started or used as asked."""
+
+
+class SumoFault(SimulationError):
+    """SUMO raised inside a running simulation (a crash, not bad input); the env restarts it and truncates."""

@@ -7,19 +7,27 @@ live in subprocesses (``gymnasium.vector.AsyncVectorEnv``).
 
 The ego is a SUMO vehicle placed each step with ``vehicle.moveToXY(..., keepRoute=2)`` at its front bumper, so
 background traffic sees it and brakes for it; the ego's motion itself comes from :mod:`.dynamics`.
+
+Faults: every call that reaches SUMO during an episode (step, placing the ego, inserting, reading and holding
+vehicles) turns the backend's own ``TraCIException`` / ``FatalTraCIError`` into :class:`~iddqn_sumo.errors.SumoFault`,
+after which the simulation is in an unknown state: the env closes it and starts it again (:meth:`SumoSim.restart`).
+Programming errors (``TypeError``, ``KeyError``, ...) are not wrapped. :func:`inject_faults` is the test seam: it
+makes chosen :meth:`SumoSim.step` calls raise the backend's ``TraCIException`` as libsumo would.
 """
 
 from __future__ import annotations
 
 import contextlib
+import functools
 import shutil
+from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
 from .config import EgoConfig, SimConfig
-from .errors import SimulationError
+from .errors import SimulationError, SumoFault
 from .geometry import FloatArray, sumo_angle_to_yaw
 
 EGO_ID = "ego"
@@ -31,6 +39,62 @@ BG_LENGTH_M = 4.5
 BG_WIDTH_M = 1.8
 
 _OWNER: SumoSim | None = None
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+class _FaultPlan:
+    """Which :meth:`SumoSim.step` calls of this process raise (the fault-injection seam; empty in normal use)."""
+
+    def __init__(self) -> None:
+        self.calls = 0
+        self.pending: set[int] = set()
+
+    def due(self) -> int:
+        """Count one step call; the call's number if it is to fail, else 0."""
+        self.calls += 1
+        if self.calls in self.pending:
+            self.pending.discard(self.calls)
+            return self.calls
+        return 0
+
+
+_FAULTS = _FaultPlan()
+
+
+def inject_faults(calls: Iterable[int]) -> None:
+    """Make these :meth:`SumoSim.step` calls raise the backend's ``TraCIException``, as a crashing libsumo does.
+
+    ``calls`` count from now, 1 being the next ``step()`` of any SumoSim in this process (``env.reset`` makes one
+    step call, each ``env.step`` one). Replaces any plan still pending. For tests.
+    """
+    plan = sorted({int(c) for c in calls})
+    if plan and plan[0] < 1:
+        raise ValueError(f"fault calls count from 1 (the next step call), got {plan[0]}")
+    _FAULTS.pending = {_FAULTS.calls + c for c in plan}
+
+
+def pending_faults() -> int:
+    """Injected faults that have not fired yet."""
+    return len(_FAULTS.pending)
+
+
+def _faults_to_sumo_fault(method: F) -> F:
+    """Turn the backend's TraCI errors raised inside ``method`` into SumoFault (a one-line reason)."""
+
+    @functools.wraps(method)
+    def wrapper(self: SumoSim, *args: Any, **kwargs: Any) -> Any:
+        try:
+            return method(self, *args, **kwargs)
+        except SumoFault:
+            raise
+        except Exception as e:
+            s = self._sumo
+            traci_errors = tuple(getattr(s, n) for n in ("TraCIException", "FatalTraCIError") if hasattr(s, n))
+            if s is None or not isinstance(e, traci_errors):
+                raise
+            raise SumoFault(f"SUMO failed in {method.__name__}: {str(e) or type(e).__name__}") from e
+
+    return wrapper  # type: ignore[return-value]
 
 
 def _backend(gui: bool) -> Any:
@@ -100,8 +164,14 @@ class SumoSim:
                 "libsumo runs one simulation per process and another env already holds it; close() that env "
                 "first, or run envs in subprocesses (gymnasium.vector.AsyncVectorEnv)"
             )
-        try:
-            if not self._running:
+        if self._running:
+            try:
+                self._clear()
+            except Exception as e:  # a fault in a running simulation: the caller may restart it
+                self.close()
+                raise SumoFault(f"SUMO failed while clearing the last episode: {str(e) or type(e).__name__}") from e
+        else:
+            try:
                 self._sumo = _backend(self.cfg.gui)
                 binary = "sumo-gui" if self.cfg.gui else "sumo"
                 exe = shutil.which(binary) or binary
@@ -110,17 +180,18 @@ class SumoSim:
                 _OWNER = self
                 self._routes = set()
                 self._define_types()
-            else:
-                self._clear()
-        except SimulationError:
-            raise
-        except Exception as e:  # libsumo raises its own TraCIException / FatalTraCIError
-            self.close()
-            raise SimulationError(f"SUMO failed on {self.net_file}: {e}") from None
+            except Exception as e:  # libsumo raises its own TraCIException / FatalTraCIError
+                self.close()
+                raise SimulationError(f"SUMO failed on {self.net_file}: {e}") from None
         self._bg_ids = []
         self._held = set()
         self._episode += 1
         self._n_added = 0
+
+    def restart(self, seed: int) -> None:
+        """Close the simulation (whatever state a fault left it in) and start it afresh with ``--seed seed``."""
+        self.close()
+        self.reset(seed)
 
     def _define_types(self) -> None:
         s = self._sumo
@@ -166,10 +237,15 @@ class SumoSim:
     # ----------------------------------------------------------------------------------------------------------
     # stepping and vehicles
 
+    @_faults_to_sumo_fault
     def step(self) -> None:
         """One SUMO step of ``step_length_s``."""
+        n = _FAULTS.due()
+        if n:
+            raise self._sumo.TraCIException(f"injected fault (SumoSim.step call {n} of this process)")
         self._sumo.simulationStep()
 
+    @_faults_to_sumo_fault
     def add_ego(self, edges: list[str], lane_index: int, pos_m: float) -> None:
         """Insert the ego on its route (it is placed by :meth:`move_ego` before each step)."""
         s = self._sumo
@@ -183,6 +259,7 @@ class SumoSim:
         s.vehicle.setLaneChangeMode(EGO_ID, 0)
         self._ego_speed = -1.0
 
+    @_faults_to_sumo_fault
     def move_ego(self, x_front: float, y_front: float, sumo_angle_deg: float, speed: float) -> None:
         """Place the ego's front bumper at (x, y) with SUMO heading ``sumo_angle_deg`` (takes effect next step)."""
         s = self._sumo
@@ -191,6 +268,7 @@ class SumoSim:
             s.vehicle.setSpeed(EGO_ID, speed)
             self._ego_speed = speed
 
+    @_faults_to_sumo_fault
     def add_background(self, route_key: str, edges: list[str], depart_pos_m: float, speed_factor: float) -> str:
         """Insert one background vehicle on route ``edges`` (registered once under ``route_key``); returns its id."""
         s = self._sumo
@@ -214,6 +292,7 @@ class SumoSim:
         """Background vehicles that are in the network or waiting to be inserted."""
         return len(self._bg_ids)
 
+    @_faults_to_sumo_fault
     def background_states(self) -> FloatArray:
         """(N, 6) = centre x, y, yaw (rad), speed (m/s), length, width of the background vehicles in the network.
 
@@ -255,6 +334,7 @@ class SumoSim:
         a[:, 1] -= half * np.sin(a[:, 2])
         return np.concatenate([a, np.tile([BG_LENGTH_M, BG_WIDTH_M], (len(a), 1))], axis=1)
 
+    @_faults_to_sumo_fault
     def hold(self, vids: set[str]) -> None:
         """Make exactly ``vids`` wait (speed 0, braking within their limits); release the others held before."""
         s = self._sumo

@@ -49,7 +49,7 @@ from .store import StoreWriter, chunk_paths, read_store, truncate_after
 METHODS = ("iddqn", "ddqn")
 EPISODE_FIELDS = (
     "episode", "env_step", "return", "length", "success", "crashed", "crash_kind", "truncation_reason",
-    "human_steps", "interventions_used", "epsilon", "lambda_h", "mean_loss", "light",
+    "human_steps", "interventions_used", "epsilon", "lambda_h", "mean_loss", "light", "sumo_faults",
 )  # fmt: skip
 TIMING_FIELDS = ("episode", "env_step", "wall_s")
 TB_LOSS_EVERY = 50
@@ -200,6 +200,8 @@ class Trainer:
         self.episode = 0
         self.interventions_used = 0
         self.human_steps_total = 0
+        self.sumo_faults = 0
+        """SUMO failures survived so far (the env restarted SUMO and truncated the episode), resets included."""
         if resume:
             self._resume()
         self.store = StoreWriter(run_dir / "store", frame_shape, cfg.store_chunk)
@@ -214,6 +216,7 @@ class Trainer:
             "episode": int(self.episode),
             "interventions_used": int(self.interventions_used),
             "human_steps_total": int(self.human_steps_total),
+            "sumo_faults": int(self.sumo_faults),
             "act_rng": self.act_rng.bit_generator.state,
             "replay_rng": self.replay_rng.bit_generator.state,
             "env_rng": self.env.np_random.bit_generator.state,
@@ -241,6 +244,7 @@ class Trainer:
         self.episode = int(state["episode"])
         self.interventions_used = int(state["interventions_used"])
         self.human_steps_total = int(state["human_steps_total"])
+        self.sumo_faults = int(state.get("sumo_faults", 0))
         self.act_rng.bit_generator.state = state["act_rng"]
         self.replay_rng.bit_generator.state = state["replay_rng"]
         self.env.np_random.bit_generator.state = state["env_rng"]
@@ -288,6 +292,7 @@ class Trainer:
 
     def _start_episode(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         obs, info = self.env.reset(seed=self.cfg.seed if self.step == 0 and self.episode == 0 else None)
+        self.sumo_faults += "sumo_error" in info
         self.replay.start_episode(obs)
         self.store.record_reset(self.episode, self.env, obs)
         self.human.reset()
@@ -333,6 +338,7 @@ class Trainer:
                 next_obs, reward, terminated, truncated, info = self.env.step(action)
                 info["intervened"], info["human_action"] = intervened, a_human
                 self.step += 1
+                self.sumo_faults += "sumo_error" in info
                 self.replay.add(a_agent, a_human, intervened, reward, next_obs, terminated, truncated)
                 self.store.record_step(
                     self.env, next_obs, reward, terminated, truncated, info, episode=self.episode,
@@ -358,7 +364,8 @@ class Trainer:
                          "crash_kind": info["crash_kind"], "truncation_reason": info["truncation_reason"],
                          "human_steps": ep_human, "interventions_used": self.interventions_used,
                          "epsilon": f"{eps:.6f}", "lambda_h": f"{lam:.6f}",
-                         "mean_loss": f"{np.mean(losses):.6f}" if losses else "", "light": info["light"]},
+                         "mean_loss": f"{np.mean(losses):.6f}" if losses else "", "light": info["light"],
+                         "sumo_faults": self.sumo_faults},
                     )  # fmt: skip
                     _csv_append(
                         self.dir / "metrics" / "timing.csv", TIMING_FIELDS,
@@ -369,6 +376,7 @@ class Trainer:
                         ("episode/success", int(info["success"])), ("episode/crashed", int(info["crashed"])),
                         ("episode/human_steps", ep_human), ("schedule/epsilon", eps), ("schedule/lambda_h", lam),
                         ("schedule/interventions_used", self.interventions_used),
+                        ("run/sumo_faults", self.sumo_faults),
                     ):  # fmt: skip
                         tb.add_scalar(key, value, self.step)
                     bar.set_postfix(
