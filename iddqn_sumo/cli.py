@@ -6,6 +6,7 @@ import argparse
 import sys
 import traceback
 from collections.abc import Callable
+from typing import NoReturn
 
 from .errors import IddqnSumoError
 
@@ -15,16 +16,35 @@ def run_cli(
     command: Callable[[argparse.Namespace], int],
     argv: list[str] | None = None,
 ) -> int:
-    """Parse ``argv`` and run ``command``; bad input becomes one line on stderr and exit code 2."""
+    """Parse ``argv`` and run ``command``; bad input becomes one line on stderr and exit code 2.
+
+    That holds for bad flags too (argparse's usage block is replaced by one line pointing at ``--help``), and for
+    OS errors such as a folder that cannot be written.
+    """
+    _one_line_usage_errors(parser)
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
     try:
         return int(command(args))
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
-    except (IddqnSumoError, ValueError, FileNotFoundError, PermissionError) as e:
+    except (IddqnSumoError, ValueError, OSError) as e:
         if getattr(args, "debug", False):
             traceback.print_exc()
         msg = str(e).splitlines()[0] if str(e) else type(e).__name__
         print(f"error: {msg}", file=sys.stderr)
         return 2
+
+
+def _one_line_usage_errors(parser: argparse.ArgumentParser) -> None:
+    """Make ``parser`` (and its sub-command parsers) report bad flags as one line on stderr, exit code 2."""
+
+    def error(message: str) -> NoReturn:
+        print(f"error: {parser.prog}: {message} (see {parser.prog} --help)", file=sys.stderr)
+        raise SystemExit(2)
+
+    parser.error = error  # type: ignore[method-assign]
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                _one_line_usage_errors(sub)

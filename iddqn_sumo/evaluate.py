@@ -35,13 +35,19 @@ def _evaluate_episodes(run_dir: str, scenario: str, checkpoint: str, seeds: list
 
     from .agents.iddqn import IDDQNAgent
     from .env import DrivingEnv
-    from .train import TrainConfig, load_checkpoint
+    from .train import TrainConfig, load_checkpoint, state_dict_problem
 
     torch.set_num_threads(1)
     cfg = load_toml(TrainConfig, Path(run_dir) / "config.toml")
     state = load_checkpoint(Path(run_dir) / "checkpoints" / checkpoint)
     agent = IDDQNAgent(cfg.env.obs.shape, 6, cfg.env.ego.n_actions, cfg.learner)
-    agent.load_state_dict(state["agent"])
+    try:
+        agent.load_state_dict(state["agent"])
+    except (RuntimeError, KeyError) as e:
+        raise ConfigError(
+            f"checkpoint {checkpoint} of {run_dir} does not fit the run config ({state_dict_problem(e)}); "
+            "evaluate a checkpoint written by this run"
+        ) from None
     env = DrivingEnv(scenario, config=cfg.env)
     out = []
     try:

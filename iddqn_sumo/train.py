@@ -20,10 +20,10 @@ duplicated.
 from __future__ import annotations
 
 import argparse
-import csv
 import datetime as dt
 import io
 import math
+import shutil
 import signal
 import sys
 import time
@@ -43,6 +43,9 @@ from .env import DrivingEnv
 from .errors import ConfigError
 from .networks import NetworkConfig
 from .replay import PrioritizedReplay, ReplayConfig
+from .runfiles import append_row as _csv_append
+from .runfiles import remove_partial_files
+from .runfiles import truncate_rows as _csv_truncate
 from .schedules import EpsilonConfig, InterventionConfig, LambdaConfig, epsilon, intervention_index, lambda_h
 from .store import StoreWriter, chunk_paths, read_store, truncate_after
 
@@ -132,31 +135,16 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
         raise ConfigError(f"checkpoint {path} does not exist; is this a run folder?") from None
     except Exception as e:  # torch raises RuntimeError / UnpicklingError / EOFError / zip errors
         raise ConfigError(
-            f"checkpoint {path} cannot be loaded ({type(e).__name__}); it is truncated or corrupted"
+            f"checkpoint {path} cannot be loaded ({type(e).__name__}); it is truncated or corrupted: copy one of "
+            "the run's checkpoints/step_*.pt over it to resume from there"
         ) from None
 
 
-def _csv_append(path: Path, fields: tuple[str, ...], row: dict[str, Any]) -> None:
-    new = not path.exists()
-    with path.open("a", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=fields)
-        if new:
-            w.writeheader()
-        w.writerow(row)
-        fh.flush()
-
-
-def _csv_truncate(path: Path, fields: tuple[str, ...], env_step: int) -> None:
-    """Keep only the rows of episodes that ended at or before ``env_step`` (for resuming)."""
-    if not path.exists():
-        return
-    with path.open(newline="") as fh:
-        keep = [r for r in csv.DictReader(fh) if int(r["env_step"]) <= env_step]
-    text = io.StringIO()
-    w = csv.DictWriter(text, fieldnames=fields, lineterminator="\r\n")
-    w.writeheader()
-    w.writerows(keep)
-    atomic_write_bytes(path, text.getvalue().encode())
+def state_dict_problem(error: Exception) -> str:
+    """The telling line of a failed ``load_state_dict`` (the first size mismatch or missing key)."""
+    lines = [ln.strip() for ln in str(error).splitlines() if ln.strip()]
+    telling = [ln for ln in lines if ln.startswith(("size mismatch", "Missing key", "Unexpected key"))]
+    return (telling or lines or [type(error).__name__])[0][:160]
 
 
 def run_dir_name(cfg: TrainConfig, root: Path) -> Path:
@@ -203,7 +191,11 @@ class Trainer:
         self.sumo_faults = 0
         """SUMO failures survived so far (the env restarted SUMO and truncated the episode), resets included."""
         if resume:
-            self._resume()
+            try:
+                self._resume()
+            except BaseException:
+                self.env.close()  # libsumo holds one simulation per process: release it for the caller
+                raise
         self.store = StoreWriter(run_dir / "store", frame_shape, cfg.store_chunk)
         self._stop = False
 
@@ -237,8 +229,8 @@ class Trainer:
             self.agent.load_state_dict(state["agent"])
         except (RuntimeError, KeyError) as e:
             raise ConfigError(
-                f"checkpoint of {self.dir} does not fit this config ({str(e).splitlines()[0][:120]}); "
-                "resume with the run's own config.toml"
+                f"checkpoint of {self.dir} does not fit this config ({state_dict_problem(e)}); was it written "
+                "with another preset? resume with the run's own config.toml and checkpoints"
             ) from None
         self.step = int(state["step"])
         self.episode = int(state["episode"])
@@ -258,6 +250,7 @@ class Trainer:
         _csv_truncate(self.dir / "metrics" / "episodes.csv", EPISODE_FIELDS, self.step)
         _csv_truncate(self.dir / "metrics" / "timing.csv", TIMING_FIELDS, self.step)
         self.replay.max_priority = float(state["max_priority"])
+        remove_partial_files(self.dir)  # temp files of atomic writes a kill interrupted
 
     def _refill_replay(self, data: dict[str, np.ndarray]) -> None:
         """Put the store's last ``capacity`` transitions back into the replay buffer (priorities restart at max)."""
@@ -450,6 +443,24 @@ def config_from_args(args: argparse.Namespace) -> TrainConfig:
     return merge(cfg, over)
 
 
+def new_run(cfg: TrainConfig, out: Path) -> Trainer:
+    """A Trainer in a new run folder under ``out``; if setting it up fails, the folders it created are removed."""
+    if (out / "config.toml").exists():
+        raise ConfigError(f"--out {out} is a run folder; continue it with --resume {out}, or give the folder of runs")
+    run = run_dir_name(cfg, out)
+    created = next((p for p in (*reversed(run.parents), run) if not p.exists()), run)  # the top folder made here
+    try:
+        run.mkdir(parents=True)
+    except OSError as e:
+        raise ConfigError(f"cannot create a run folder in {out} ({e.strerror}); give a writable --out") from None
+    try:
+        save_toml(cfg, run / "config.toml")
+        return Trainer(cfg, run)
+    except BaseException:
+        shutil.rmtree(created, ignore_errors=True)
+        raise
+
+
 def main_command(args: argparse.Namespace) -> int:
     if args.resume is not None:
         run = args.resume
@@ -458,17 +469,15 @@ def main_command(args: argparse.Namespace) -> int:
         cfg = load_toml(TrainConfig, run / "config.toml")
         if args.steps is not None:
             cfg = replace(cfg, total_steps=args.steps)
-            save_toml(cfg, run / "config.toml")
         trainer = Trainer(cfg, run, resume=True)
+        if args.steps is not None:  # only once the resume has worked: a failed one changes nothing
+            save_toml(cfg, run / "config.toml")
     else:
         cfg = config_from_args(args)
         from .scenario import resolve
 
         resolve(cfg.scenario)  # unknown scenario: fail before creating anything
-        run = run_dir_name(cfg, args.out)
-        run.mkdir(parents=True)
-        save_toml(cfg, run / "config.toml")
-        trainer = Trainer(cfg, run)
+        trainer = new_run(cfg, args.out)
     out = trainer.run(progress=not args.no_progress)
     print(f"run folder: {out} ({trainer.step} env steps, {trainer.episode} episodes)")
     return 0

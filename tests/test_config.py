@@ -49,7 +49,7 @@ def test_merge_applies_nested_overrides() -> None:
     ("text", "needle"),
     [
         ("[reward\nxi = 1", "not valid TOML"),
-        ("[reward]\nzeta = 1.0\n", "unknown config key reward.'zeta'"),
+        ("[reward]\nzeta = 1.0\n", "unknown config key 'reward.zeta'"),
         ("colour = 'red'\n", "unknown config key 'colour'"),
         ("[ego]\nspeed_min_kmh = 40.0\nspeed_max_kmh = 32.0\n", "speed range is inverted"),
         ("[ego]\nn_actions = 32\n", "odd number"),

@@ -1,0 +1,183 @@
+"""Bad input, one case per row of docs/errors.md: one line on stderr naming the problem, exit code 2, and every file
+that existed before byte-identical afterwards (no file or folder added either).
+
+The commands run in this process through their ``main(argv)`` (the same code ``python -m`` runs; one case also goes
+through a real subprocess), stderr captured at the file-descriptor level so that nothing SUMO or torch prints is
+missed.
+"""
+
+from __future__ import annotations
+
+import io
+import shutil
+import subprocess
+import sys
+from collections.abc import Callable
+from pathlib import Path
+
+import pytest
+import torch
+from helpers import netconvert
+
+from iddqn_sumo import evaluate, train
+
+pytestmark = pytest.mark.sumo
+
+
+@pytest.fixture(scope="module")
+def base_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A finished tiny run (150 steps, one store chunk, checkpoints) that cases copy and damage."""
+    root = tmp_path_factory.mktemp("base")
+    assert train.main(["residential", "--preset", "tiny", "--steps", "150", "--h-steps", "0", "--out", str(root),
+                       "--no-progress"]) == 0  # fmt: skip
+    return next(root.iterdir())
+
+
+def _snapshot(root: Path) -> dict[str, bytes | None]:
+    """Every file (its bytes) and folder (None) under root."""
+    return {str(p.relative_to(root)): (p.read_bytes() if p.is_file() else None) for p in sorted(root.rglob("*"))}
+
+
+def _foreign_checkpoint(path: Path) -> None:
+    """A checkpoint of the fast preset's network: its tensors do not fit the tiny network."""
+    from iddqn_sumo.agents.iddqn import IDDQNAgent
+
+    cfg = train.TrainConfig.preset("fast")
+    state = torch.load(path, map_location="cpu", weights_only=True)
+    state["agent"] = IDDQNAgent(cfg.env.obs.shape, 6, 33, cfg.learner).state_dict()
+    buf = io.BytesIO()
+    torch.save(state, buf)
+    path.write_bytes(buf.getvalue())
+
+
+def _truncate(path: Path) -> None:
+    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+
+
+# Each case: command, argv (RUN = a copy of the base run, T = the case's folder), how to prepare, needle.
+Prepare = Callable[[Path, Path], None]
+
+
+def _write(name: str, text: str) -> Prepare:
+    return lambda t, run: (t / name).write_text(text)
+
+
+def _foot_net(t: Path, run: Path) -> None:
+    netconvert(t, '<node id="a" x="0" y="0"/><node id="b" x="40" y="0"/>',
+               '<edge id="ab" from="a" to="b" allow="pedestrian" width="2"/>', "foot")  # fmt: skip
+
+
+CASES: dict[str, tuple[str, list[str], Prepare | None, str]] = {
+    "unknown scenario": ("train", ["highway", "--preset", "tiny", "--out", "T/runs"], None,
+                         "unknown scenario 'highway'; known scenarios: "),
+    "missing .net.xml": ("train", ["T/missing.net.xml", "--preset", "tiny", "--out", "T/runs"], None,
+                         "does not exist; give the path of a SUMO .net.xml"),
+    "malformed .net.xml": ("train", ["T/broken.net.xml", "--preset", "tiny", "--out", "T/runs"],
+                           _write("broken.net.xml", "<net><edge"), "is not a valid SUMO network"),
+    "network without drivable route": ("train", ["T/foot.net.xml", "--preset", "tiny", "--out", "T/runs"],
+                                       _foot_net, "no drivable route"),
+    "malformed TOML": ("train", ["residential", "--config", "T/bad.toml", "--out", "T/runs"],
+                       _write("bad.toml", "[env\nseed = 1\n"), "is not valid TOML"),
+    "unknown config key": ("train", ["residential", "--config", "T/bad.toml", "--out", "T/runs"],
+                           _write("bad.toml", "[env.ego]\nwheels = 4\n"),
+                           "unknown config key 'env.ego.wheels'; known keys here: "),
+    "lambda_h outside [0, 1] (flag)": ("train", ["residential", "--lambda-h", "1.5", "--out", "T/runs"], None,
+                                       "lambda_h = 1.5 is outside [0, 1]"),
+    "lambda_h outside [0, 1] (TOML)": ("train", ["residential", "--config", "T/l.toml", "--out", "T/runs"],
+                                       _write("l.toml", '[lambda_h]\nschedule = "constant"\nvalue = -0.5\n'),
+                                       "lambda_h = -0.5 is outside [0, 1]"),
+    "lambda_h not a number": ("train", ["residential", "--lambda-h", "lots", "--out", "T/runs"], None,
+                              "--lambda-h 'lots': give 'decay' or a number in [0, 1]"),
+    "inverted speed range": ("train", ["residential", "--config", "T/s.toml", "--out", "T/runs"],
+                             _write("s.toml", "[env.ego]\nspeed_min_kmh = 45.0\nspeed_max_kmh = 30.0\n"),
+                             "speed range is inverted or empty"),
+    "checkpoint from another preset (resume)": ("train", ["--resume", "RUN"],
+                                                lambda t, run: _foreign_checkpoint(run / "checkpoints/latest.pt"),
+                                                "does not fit this config"),
+    "checkpoint from another preset (evaluate)": ("evaluate", ["coastal", "--run", "RUN", "--episodes", "1",
+                                                               "--workers", "1"],
+                                                  lambda t, run: _foreign_checkpoint(run / "checkpoints/latest.pt"),
+                                                  "does not fit the run config"),
+    "truncated checkpoint": ("train", ["--resume", "RUN", "--steps", "500"],
+                             lambda t, run: _truncate(run / "checkpoints/latest.pt"), "is truncated or corrupted"),
+    "corrupted store chunk": ("train", ["--resume", "RUN"],
+                              lambda t, run: _truncate(run / "store/chunk_000000.npz"), "store chunk"),
+    "resume of a folder that is no run": ("train", ["--resume", "T"], None, "is not a run folder (no config.toml)"),
+    "output folder is an existing run": ("train", ["residential", "--preset", "tiny", "--out", "RUN"], None,
+                                         "is a run folder; continue it with --resume"),
+    "output folder not writable": ("train", ["residential", "--preset", "tiny", "--out", "T/file/runs"],
+                                   _write("file", "a file, not a folder"), "cannot create a run folder in"),
+    "non-numeric CLI value": ("train", ["residential", "--steps", "ten"], None, "invalid int value: 'ten'"),
+}  # fmt: skip
+
+
+def _main(command: str) -> Callable[[list[str]], int]:
+    return {"train": train.main, "evaluate": evaluate.main}[command]
+
+
+def _prepare(case: str, tmp_path: Path, base_run: Path) -> tuple[str, list[str], str, Path]:
+    command, argv, prepare, needle = CASES[case]
+    t = tmp_path / "case"
+    t.mkdir()
+    run = t / "run"
+    shutil.copytree(base_run, run)
+    if prepare is not None:
+        prepare(t, run)
+    names = {"T": str(t), "RUN": str(run)}
+    args = [names.get(a, a) for a in argv]
+    args = [str(t) + a[1:] if a.startswith("T/") else a for a in args]
+    return command, args, needle, t
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_bad_input_gives_one_line_exit_2_and_no_change(
+    case: str, tmp_path: Path, base_run: Path, capfd: pytest.CaptureFixture[str]
+) -> None:
+    command, args, needle, t = _prepare(case, tmp_path, base_run)
+    before = _snapshot(t)
+    capfd.readouterr()
+    try:
+        code = _main(command)(args)
+    except SystemExit as e:  # argparse's own errors leave through SystemExit
+        code = e.code
+    err = [ln for ln in capfd.readouterr().err.splitlines() if ln.strip()]
+    assert code == 2
+    assert len(err) == 1 and err[0].startswith("error: ") and needle in err[0], err
+    assert _snapshot(t) == before
+
+
+def test_the_real_command_line_behaves_the_same(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[env.ego]\nwheels = 4\n")
+    before = _snapshot(tmp_path)
+    r = subprocess.run(
+        [sys.executable, "-m", "iddqn_sumo.train", "residential", "--config", str(bad), "--out", str(tmp_path)],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert r.returncode == 2 and r.stderr.strip().splitlines() == [
+        f"error: config file {bad}: unknown config key 'env.ego.wheels'; known keys here: length_m, "
+        "max_steer_deg, n_actions, rear_axle_to_cg_m, sim_steer_max, speed_max_kmh, speed_min_kmh, "
+        "speed_time_constant_s, steer_rate_deg_s, wheelbase_m, width_m"
+    ], r.stderr
+    assert _snapshot(tmp_path) == before
+    # --debug shows the traceback, then the same line
+    r = subprocess.run(
+        [sys.executable, "-m", "iddqn_sumo.train", "residential", "--config", str(bad), "--debug"],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    lines = r.stderr.strip().splitlines()
+    assert r.returncode == 2 and lines[0].startswith("Traceback") and "unknown config key" in lines[-1]
+
+
+def test_a_failed_resume_releases_the_simulation(base_run: Path, tmp_path: Path) -> None:
+    """Library use: a Trainer that cannot resume raises, and closes its env (a new one can start)."""
+    from iddqn_sumo.env import DrivingEnv
+    from iddqn_sumo.errors import ConfigError
+
+    run = tmp_path / "run"
+    shutil.copytree(base_run, run)
+    with pytest.raises(ConfigError, match="does not fit this config"):
+        train.Trainer(train.TrainConfig.preset("fast"), run, resume=True)
+    env = DrivingEnv("residential", preset="tiny")
+    env.reset(seed=0)
+    env.close()
