@@ -455,7 +455,13 @@ def new_run(cfg: TrainConfig, out: Path) -> Trainer:
         raise ConfigError(f"cannot create a run folder in {out} ({e.strerror}); give a writable --out") from None
     try:
         save_toml(cfg, run / "config.toml")
-        return Trainer(cfg, run)
+        trainer = Trainer(cfg, run)
+        try:  # a network whose roads are all too short fails here, not at the first reset inside run()
+            trainer.env.scenario.sample_route(np.random.default_rng(cfg.seed), cfg.env.route_length_m)
+        except BaseException:
+            trainer.env.close()
+            raise
+        return trainer
     except BaseException:
         shutil.rmtree(created, ignore_errors=True)
         raise

@@ -67,6 +67,10 @@ def _foot_net(t: Path, run: Path) -> None:
                '<edge id="ab" from="a" to="b" allow="pedestrian" width="2"/>', "foot")  # fmt: skip
 
 
+def _stub_net(t: Path, run: Path) -> None:
+    netconvert(t, '<node id="a" x="0" y="0"/><node id="b" x="60" y="0"/>', '<edge id="ab" from="a" to="b"/>', "stub")
+
+
 CASES: dict[str, tuple[str, list[str], Prepare | None, str]] = {
     "unknown scenario": ("train", ["highway", "--preset", "tiny", "--out", "T/runs"], None,
                          "unknown scenario 'highway'; known scenarios: "),
@@ -76,6 +80,8 @@ CASES: dict[str, tuple[str, list[str], Prepare | None, str]] = {
                            _write("broken.net.xml", "<net><edge"), "is not a valid SUMO network"),
     "network without drivable route": ("train", ["T/foot.net.xml", "--preset", "tiny", "--out", "T/runs"],
                                        _foot_net, "no drivable route"),
+    "network whose roads are too short": ("train", ["T/stub.net.xml", "--preset", "tiny", "--out", "T/runs"],
+                                          _stub_net, "has no drivable route: the longest passenger-car route"),
     "malformed TOML": ("train", ["residential", "--config", "T/bad.toml", "--out", "T/runs"],
                        _write("bad.toml", "[env\nseed = 1\n"), "is not valid TOML"),
     "unknown config key": ("train", ["residential", "--config", "T/bad.toml", "--out", "T/runs"],
