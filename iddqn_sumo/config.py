@@ -412,6 +412,16 @@ def merge(cfg: T, overrides: dict[str, Any]) -> T:
     return from_dict(type(cfg), deep(base, overrides))
 
 
+def _current_umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _current_umask()
+"""The process's umask, read once at import (reading it means setting it, which is not thread-safe later)."""
+
+
 def atomic_write_bytes(path: str | Path, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary file and a rename, so a kill never leaves half a file.
 
@@ -423,6 +433,7 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
             fh.flush()
+            os.fchmod(fh.fileno(), 0o666 & ~_UMASK)  # mkstemp makes 0600; give what open() would have given
             os.fsync(fh.fileno())
         os.replace(tmp, path)
     except BaseException:

@@ -21,6 +21,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from iddqn_sumo.config import atomic_write_text
+
 Point = tuple[float, float]
 
 SCENARIO_DIR = Path(__file__).resolve().parent
@@ -139,7 +141,7 @@ def _header(name: str) -> str:
 
 def _write(path: Path, name: str, root: str, lines: Sequence[str]) -> None:
     text = f'<?xml version="1.0" encoding="UTF-8"?>\n{_header(name)}<{root}>\n{"".join(lines)}</{root}>\n'
-    path.write_text(text, encoding="utf-8")
+    atomic_write_text(path, text)
     print(f"wrote {path}")
 
 
@@ -246,7 +248,7 @@ def write_residential(folder: Path) -> None:
         for frm, to, p in ((st.a, st.b, pts), (st.b, st.a, pts[::-1])):
             edges.append(_edge(f"{frm}_{to}", frm, to, st.kind, p))
     _write(folder / f"{name}.edg.xml", name, "edges", edges)
-    (folder / f"{name}.typ.xml").write_text(RESIDENTIAL_TYPES.format(header=_header(name)), encoding="utf-8")
+    atomic_write_text(folder / f"{name}.typ.xml", RESIDENTIAL_TYPES.format(header=_header(name)))
     print(f"wrote {folder / f'{name}.typ.xml'}")
 
 
@@ -346,7 +348,7 @@ def write_coastal(folder: Path) -> None:
         edges.append(_edge(f"{a}_{b}", a, b, "coastal_road", p))
         edges.append(_edge(f"{b}_{a}", b, a, "coastal_road", p[::-1]))
     _write(folder / f"{name}.edg.xml", name, "edges", edges)
-    (folder / f"{name}.typ.xml").write_text(COASTAL_TYPES.format(header=_header(name)), encoding="utf-8")
+    atomic_write_text(folder / f"{name}.typ.xml", COASTAL_TYPES.format(header=_header(name)))
     print(f"wrote {folder / f'{name}.typ.xml'}")
 
 

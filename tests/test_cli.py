@@ -70,7 +70,11 @@ def test_bad_input_is_one_line_and_leaves_files_alone(tmp_path: Path, args: tupl
 
 def test_non_numeric_cli_value(tmp_path: Path) -> None:
     r = _run("human_oracle.drive", "residential", "--episodes", "three", cwd=tmp_path)
-    assert r.returncode == 2 and "invalid int value" in r.stderr
+    assert r.returncode == 2 and r.stderr.strip().splitlines() == [
+        "error: python -m human_oracle.drive: argument --episodes: invalid int value: 'three' "
+        "(see python -m human_oracle.drive --help)"
+    ]
+    assert not list(tmp_path.iterdir())
 
 
 def test_build_check_reports_up_to_date() -> None:

@@ -111,3 +111,13 @@ def test_remove_partial_files_only_removes_interrupted_atomic_writes(tmp_path: P
         k.write_text("mine")
     assert remove_partial_files(tmp_path) == [partial]
     assert all(k.exists() for k in keep) and not partial.exists()
+
+
+def test_atomic_writes_get_the_permissions_of_a_plain_open(tmp_path: Path) -> None:
+    import os
+
+    plain, atomic = tmp_path / "plain", tmp_path / "atomic"
+    plain.write_bytes(b"x")
+    atomic_write_bytes(atomic, b"x")  # mkstemp alone would give 0600: unreadable for the rest of a team
+    assert atomic.stat().st_mode & 0o777 == plain.stat().st_mode & 0o777
+    assert not [p for p in os.listdir(tmp_path) if p.endswith(".tmp")]

@@ -1,4 +1,7 @@
-"""End to end: train on the tiny preset, resume, evaluate; determinism; bad input; a learning check that can fail."""
+"""End to end: train on the tiny preset, resume, evaluate; determinism; a learning check that can fail.
+
+Bad input (unknown scenario, lambda_h, truncated or foreign checkpoints, ...) is tested in test_errors.py.
+"""
 
 from __future__ import annotations
 
@@ -11,7 +14,6 @@ import numpy as np
 import pytest
 import torch
 
-from iddqn_sumo.errors import ConfigError
 from iddqn_sumo.store import read_store
 from iddqn_sumo.train import TrainConfig, Trainer, load_checkpoint, main
 
@@ -68,35 +70,6 @@ def test_same_seed_same_metrics(tmp_path: Path) -> None:
     b = _train(tmp_path / "b", "--steps", "600", "--h-freq", "300", "--h-steps", "40")
     assert (a / "metrics" / "episodes.csv").read_text() == (b / "metrics" / "episodes.csv").read_text()
     assert len(_episodes(a)) > 3
-
-
-@pytest.mark.parametrize(
-    ("args", "needle"),
-    [
-        (["highway", "--preset", "tiny"], "unknown scenario"),
-        (["residential", "--lambda-h", "1.5"], "outside [0, 1]"),
-        (["residential", "--lambda-h", "lots"], "--lambda-h"),
-        (["residential", "--resume", "/nonexistent/run"], "not a run folder"),
-    ],
-)
-def test_bad_input(tmp_path: Path, args: list[str], needle: str, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main([*args, "--out", str(tmp_path / "runs"), "--no-progress"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and needle in err[0]
-    assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())
-
-
-def test_truncated_checkpoint_and_foreign_preset(tmp_path: Path) -> None:
-    run = _train(tmp_path, "--steps", "150", "--h-steps", "0")
-    ckpt = run / "checkpoints" / "latest.pt"
-    good = ckpt.read_bytes()
-    ckpt.write_bytes(good[: len(good) // 2])
-    with pytest.raises(ConfigError, match="truncated or corrupted"):
-        load_checkpoint(ckpt)
-    ckpt.write_bytes(good)
-    fast = TrainConfig.preset("fast")
-    with pytest.raises(ConfigError, match="does not fit this config"):
-        Trainer(fast, run, resume=True)
 
 
 def _greedy_return(cfg: TrainConfig, state: dict | None, seeds: range) -> float:
