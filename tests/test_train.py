@@ -139,9 +139,11 @@ def test_ctrl_c_checkpoints_and_exits_cleanly(tmp_path: Path) -> None:
          "--out", str(tmp_path), "--no-progress", "--h-steps", "0"],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
     )  # fmt: skip
-    deadline = time.time() + 120
+    deadline = time.time() + 900  # generous: on a busy shared machine 1,000 steps took over 120 s
     while time.time() < deadline and not list(tmp_path.glob("*/checkpoints/step_00001000.pt")):
+        assert proc.poll() is None, proc.communicate()[1][-2000:]
         time.sleep(0.2)
+    assert list(tmp_path.glob("*/checkpoints/step_00001000.pt")), "no checkpoint at step 1000 within 900 s"
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=120)
     assert proc.returncode == 0, err
