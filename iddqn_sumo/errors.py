@@ -28,3 +28,7 @@ class SimulationError(IddqnSumoError, RuntimeError):
 
 class RecordingError(IddqnSumoError, ValueError):
     """A human recording is missing, truncated, corrupted or of another format."""
+
+
+class SumoFault(SimulationError):
+    """SUMO raised inside a running simulation (a crash, not bad input); the env restarts it and truncates."""

@@ -39,6 +39,7 @@ from .config import ObsConfig
 from .dataset import Aggregate, StoreDataset
 from .env import DrivingEnv
 from .errors import ConfigError
+from .runfiles import remove_partial_files
 from .store import StoreWriter, chunk_paths, read_store, truncate_after
 from .train import (
     EPISODE_FIELDS,
@@ -82,9 +83,15 @@ class ImitationTrainer:
         self.data_steps = 0
         self.demos: StoreDataset | None = None
         self.rollouts_done = False
+        self.sumo_faults = 0
+        """SUMO failures survived (the env restarted SUMO and truncated the episode)."""
         self._stop = False
         if resume:
-            self._resume()
+            try:
+                self._resume()
+            except BaseException:
+                self.env.close()  # libsumo holds one simulation per process: release it for the caller
+                raise
         self.store = StoreWriter(run_dir / "store", self.frame_shape, cfg.store_chunk)
 
     # checkpoints ------------------------------------------------------------------------------------------------
@@ -99,6 +106,7 @@ class ImitationTrainer:
             "data_steps": int(self.data_steps),
             "takeovers": int(self.gate.takeovers),
             "rollouts_done": bool(self.rollouts_done),
+            "sumo_faults": int(self.sumo_faults),
             "rng": self.rng.bit_generator.state,
             "env_rng": self.env.np_random.bit_generator.state,
             "torch_rng": torch.get_rng_state(),
@@ -136,6 +144,8 @@ class ImitationTrainer:
             _csv_truncate(self.dir / "metrics" / f"{name}.csv", fields, self.step)
         _csv_truncate(self.dir / "metrics" / "iterations.csv", ITERATION_FIELDS, self.step)
         self.rollouts_done = bool(state["rollouts_done"])
+        self.sumo_faults = int(state.get("sumo_faults", 0))
+        remove_partial_files(self.dir)
 
     # data ---------------------------------------------------------------------------------------------------------
 
@@ -200,6 +210,7 @@ class ImitationTrainer:
         """Execute, record in D_store and (at an episode end) in episodes.csv, reset if over."""
         obs, reward, term, trunc, info = self.env.step(action)
         info["intervened"], info["human_action"] = expert, a_expert
+        self.sumo_faults += int("sumo_error" in info)
         self.step += 1
         self.store.record_step(self.env, obs, reward, term, trunc, info, episode=self.episode, env_step=self.step,
                                a_agent=a_novice, a_human=a_expert, intervened=expert)  # fmt: skip
@@ -216,7 +227,11 @@ class ImitationTrainer:
                  "length": ep["length"], "success": int(info["success"]), "crashed": int(info["crashed"]),
                  "crash_kind": info["crash_kind"], "truncation_reason": info["truncation_reason"],
                  "human_steps": ep["human"], "interventions_used": self.gate.takeovers, "epsilon": "0.000000",
-                 "lambda_h": "0.000000", "mean_loss": "", "light": info["light"], "data_steps": self.data_steps},
+                 "lambda_h": "0.000000", "mean_loss": "", "light": info["light"], "data_steps": self.data_steps,
+                 "human_steps_total": self.human_steps_total, "takeovers": self.gate.takeovers,
+                 "takeover_rate": f"{1000.0 * self.gate.takeovers / self.step:.6f}",
+                 "human_share": f"{self.human_steps_total / self.step:.6f}", "budget_left": "",
+                 "sumo_faults": self.sumo_faults},
             )  # fmt: skip
             _csv_append(self.dir / "metrics" / "timing.csv", TIMING_FIELDS,
                         {"episode": self.episode, "env_step": self.step,

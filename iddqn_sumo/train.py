@@ -21,7 +21,6 @@ duplicated.
 from __future__ import annotations
 
 import argparse
-import csv
 import datetime as dt
 import io
 import json
@@ -64,6 +63,9 @@ from .errors import ConfigError
 from .networks import NetworkConfig
 from .observation import apply_light
 from .replay import DQfDReplay, PrioritizedReplay, ReplayConfig
+from .runfiles import append_row as _csv_append
+from .runfiles import remove_partial_files
+from .runfiles import truncate_rows as _csv_truncate
 from .schedules import AdaptiveLambda, EpsilonConfig, InterventionConfig, LambdaConfig, epsilon
 from .store import StoreWriter, chunk_paths, read_store, truncate_after
 
@@ -75,7 +77,7 @@ DEMO_METHODS = ("dqfd", "bc", "hg-dagger")
 EPISODE_FIELDS = (
     "episode", "env_step", "return", "length", "success", "crashed", "crash_kind", "truncation_reason",
     "human_steps", "interventions_used", "epsilon", "lambda_h", "mean_loss", "light", "data_steps",
-    "human_steps_total", "takeovers", "takeover_rate", "human_share", "budget_left",
+    "human_steps_total", "takeovers", "takeover_rate", "human_share", "budget_left", "sumo_faults",
 )  # fmt: skip
 TIMING_FIELDS = ("episode", "env_step", "wall_s")
 PRETRAIN_FIELDS = ("update", "loss", "j_dq", "j_n", "j_e", "j_l2")
@@ -184,31 +186,16 @@ def load_checkpoint(path: Path) -> dict[str, Any]:
         raise ConfigError(f"checkpoint {path} does not exist; is this a run folder?") from None
     except Exception as e:  # torch raises RuntimeError / UnpicklingError / EOFError / zip errors
         raise ConfigError(
-            f"checkpoint {path} cannot be loaded ({type(e).__name__}); it is truncated or corrupted"
+            f"checkpoint {path} cannot be loaded ({type(e).__name__}); it is truncated or corrupted: copy one of "
+            "the run's checkpoints/step_*.pt over it to resume from there"
         ) from None
 
 
-def _csv_append(path: Path, fields: tuple[str, ...], row: dict[str, Any]) -> None:
-    new = not path.exists()
-    with path.open("a", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=fields)
-        if new:
-            w.writeheader()
-        w.writerow(row)
-        fh.flush()
-
-
-def _csv_truncate(path: Path, fields: tuple[str, ...], env_step: int) -> None:
-    """Keep only the rows of episodes that ended at or before ``env_step`` (for resuming)."""
-    if not path.exists():
-        return
-    with path.open(newline="") as fh:
-        keep = [r for r in csv.DictReader(fh) if int(r["env_step"]) <= env_step]
-    text = io.StringIO()
-    w = csv.DictWriter(text, fieldnames=fields, lineterminator="\r\n")
-    w.writeheader()
-    w.writerows(keep)
-    atomic_write_bytes(path, text.getvalue().encode())
+def state_dict_problem(error: Exception) -> str:
+    """The telling line of a failed ``load_state_dict`` (the first size mismatch or missing key)."""
+    lines = [ln.strip() for ln in str(error).splitlines() if ln.strip()]
+    telling = [ln for ln in lines if ln.startswith(("size mismatch", "Missing key", "Unexpected key"))]
+    return (telling or lines or [type(error).__name__])[0][:160]
 
 
 def run_dir_name(cfg: TrainConfig, root: Path) -> Path:
@@ -354,8 +341,14 @@ class Trainer:
             self.replay.freeze_demos()
         else:
             self.replay = PrioritizedReplay(cfg.replay, frame_shape, stack=obs_cfg.frames)
+        self.sumo_faults = 0
+        """SUMO failures survived so far (the env restarted SUMO and truncated the episode), resets included."""
         if resume:
-            self._resume()
+            try:
+                self._resume()
+            except BaseException:
+                self.env.close()  # libsumo holds one simulation per process: release it for the caller
+                raise
         self.store = StoreWriter(run_dir / "store", frame_shape, cfg.store_chunk)
         self.truth = TruthRecorder.for_run(cfg.counterfactual, cfg.method, run_dir, self.step)
         self._stop = False
@@ -369,6 +362,7 @@ class Trainer:
             "episode": int(self.episode),
             "interventions_used": int(self.interventions_used),
             "human_steps_total": int(self.human_steps_total),
+            "sumo_faults": int(self.sumo_faults),
             "act_rng": self.act_rng.bit_generator.state,
             "replay_rng": self.replay_rng.bit_generator.state,
             "env_rng": self.env.np_random.bit_generator.state,
@@ -395,8 +389,8 @@ class Trainer:
             self.agent.load_state_dict(state["agent"])
         except (RuntimeError, KeyError) as e:
             raise ConfigError(
-                f"checkpoint of {self.dir} does not fit this config ({str(e).splitlines()[0][:120]}); "
-                "resume with the run's own config.toml"
+                f"checkpoint of {self.dir} does not fit this config ({state_dict_problem(e)}); was it written "
+                "with another preset? resume with the run's own config.toml and checkpoints"
             ) from None
         self.step = int(state["step"])
         self.episode = int(state["episode"])
@@ -404,6 +398,7 @@ class Trainer:
         self.human_steps_total = int(state["human_steps_total"])
         self.takeover.load_state_dict(state.get("takeover") or self.takeover.legacy_state(state), self.step)
         self.lam.load_state_dict(state.get("lambda", {}))
+        self.sumo_faults = int(state.get("sumo_faults", 0))
         self.act_rng.bit_generator.state = state["act_rng"]
         self.replay_rng.bit_generator.state = state["replay_rng"]
         self.env.np_random.bit_generator.state = state["env_rng"]
@@ -418,6 +413,7 @@ class Trainer:
         _csv_truncate(self.dir / "metrics" / "timing.csv", TIMING_FIELDS, self.step)
         self.replay.max_priority = float(state["max_priority"])
         self.pretrained = bool(state.get("pretrained", False))
+        remove_partial_files(self.dir)  # temp files of atomic writes a kill interrupted
 
     def _refill_replay(self, data: dict[str, np.ndarray]) -> None:
         """Put the store's last ``capacity`` transitions back into the replay buffer (priorities restart at max)."""
@@ -429,6 +425,7 @@ class Trainer:
 
     def _start_episode(self) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         obs, info = self.env.reset(seed=self.cfg.seed if self.step == 0 and self.episode == 0 else None)
+        self.sumo_faults += "sumo_error" in info
         self.replay.start_episode(obs)
         self.store.record_reset(self.episode, self.env, obs)
         self.human.reset()
@@ -468,6 +465,7 @@ class Trainer:
                 next_obs, reward, terminated, truncated, info = self.env.step(action)
                 info["intervened"], info["human_action"] = intervened, a_human
                 self.step += 1
+                self.sumo_faults += "sumo_error" in info
                 self.replay.add(a_agent, a_human, intervened, reward, next_obs, terminated, truncated)
                 self.store.record_step(
                     self.env, next_obs, reward, terminated, truncated, info, episode=self.episode,
@@ -491,7 +489,7 @@ class Trainer:
                          "epsilon": f"{eps:.6f}", "lambda_h": f"{lam:.6f}",
                          "mean_loss": f"{np.mean(losses):.6f}" if losses else "", "light": info["light"],
                          "data_steps": self.step + (len(self.demos) if self.demos is not None else 0),
-                         **self.takeover.metrics(self.step)},
+                         **self.takeover.metrics(self.step), "sumo_faults": self.sumo_faults},
                     )  # fmt: skip
                     _csv_append(
                         self.dir / "metrics" / "timing.csv", TIMING_FIELDS,
@@ -505,6 +503,7 @@ class Trainer:
                         ("human/steps_total", self.takeover.human_steps), ("human/takeovers", self.takeover.takeovers),
                         ("human/takeover_rate", self.takeover.takeover_rate(self.step)),
                         ("human/budget_left", self.takeover.budget_left),
+                        ("run/sumo_faults", self.sumo_faults),
                     ):  # fmt: skip
                         tb.add_scalar(key, value, self.step)
                     bar.set_postfix(
@@ -652,6 +651,30 @@ def make_trainer(cfg: TrainConfig, run_dir: Path, resume: bool = False, human: A
     return ImitationTrainer(cfg, run_dir, resume=resume, human=human)
 
 
+def new_run(cfg: TrainConfig, out: Path) -> Any:
+    """A Trainer in a new run folder under ``out``; if setting it up fails, the folders it created are removed."""
+    if (out / "config.toml").exists():
+        raise ConfigError(f"--out {out} is a run folder; continue it with --resume {out}, or give the folder of runs")
+    run = run_dir_name(cfg, out)
+    created = next((p for p in (*reversed(run.parents), run) if not p.exists()), run)  # the top folder made here
+    try:
+        run.mkdir(parents=True)
+    except OSError as e:
+        raise ConfigError(f"cannot create a run folder in {out} ({e.strerror}); give a writable --out") from None
+    try:
+        save_toml(cfg, run / "config.toml")
+        trainer = make_trainer(cfg, run)
+        try:  # a network whose roads are all too short fails here, not at the first reset inside run()
+            trainer.env.scenario.sample_route(np.random.default_rng(cfg.seed), cfg.env.route_length_m)
+        except BaseException:
+            trainer.env.close()
+            raise
+        return trainer
+    except BaseException:
+        shutil.rmtree(created, ignore_errors=True)
+        raise
+
+
 def main_command(args: argparse.Namespace) -> int:
     if args.resume is not None:
         run = args.resume
@@ -660,8 +683,9 @@ def main_command(args: argparse.Namespace) -> int:
         cfg = load_toml(TrainConfig, run / "config.toml")
         if args.steps is not None:
             cfg = replace(cfg, total_steps=args.steps)
-            save_toml(cfg, run / "config.toml")
         trainer = make_trainer(cfg, run, resume=True)
+        if args.steps is not None:  # only once the resume has worked: a failed one changes nothing
+            save_toml(cfg, run / "config.toml")
     else:
         cfg = config_from_args(args)
         from .scenario import resolve
@@ -669,10 +693,7 @@ def main_command(args: argparse.Namespace) -> int:
         resolve(cfg.scenario)  # unknown scenario: fail before creating anything
         if cfg.demos:
             check_demos(cfg.demos)
-        run = run_dir_name(cfg, args.out)
-        run.mkdir(parents=True)
-        save_toml(cfg, run / "config.toml")
-        trainer = make_trainer(cfg, run)
+        trainer = new_run(cfg, args.out)
     out = trainer.run(progress=not args.no_progress)
     print(f"run folder: {out} ({trainer.step} env steps, {trainer.episode} episodes)")
     return 0
