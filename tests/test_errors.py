@@ -28,8 +28,8 @@ pytestmark = pytest.mark.sumo
 def base_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A finished tiny run (150 steps, one store chunk, checkpoints) that cases copy and damage."""
     root = tmp_path_factory.mktemp("base")
-    assert train.main(["residential", "--preset", "tiny", "--steps", "150", "--h-steps", "0", "--out", str(root),
-                       "--no-progress"]) == 0  # fmt: skip
+    assert train.main(["residential", "--preset", "tiny", "--steps", "150", "--h-freq", "100", "--h-steps", "20",
+                       "--out", str(root), "--no-progress"]) == 0  # fmt: skip
     return next(root.iterdir())
 
 
@@ -93,7 +93,7 @@ CASES: dict[str, tuple[str, list[str], Prepare | None, str]] = {
                                        _write("l.toml", '[lambda_h]\nschedule = "constant"\nvalue = -0.5\n'),
                                        "lambda_h = -0.5 is outside [0, 1]"),
     "lambda_h not a number": ("train", ["residential", "--lambda-h", "lots", "--out", "T/runs"], None,
-                              "--lambda-h 'lots': give 'decay' or a number in [0, 1]"),
+                              "--lambda-h 'lots': give 'decay', 'adaptive' or a number in [0, 1]"),
     "inverted speed range": ("train", ["residential", "--config", "T/s.toml", "--out", "T/runs"],
                              _write("s.toml", "[env.ego]\nspeed_min_kmh = 45.0\nspeed_max_kmh = 30.0\n"),
                              "speed range is inverted or empty"),
@@ -108,6 +108,11 @@ CASES: dict[str, tuple[str, list[str], Prepare | None, str]] = {
                              lambda t, run: _truncate(run / "checkpoints/latest.pt"), "is truncated or corrupted"),
     "corrupted store chunk": ("train", ["--resume", "RUN"],
                               lambda t, run: _truncate(run / "store/chunk_000000.npz"), "store chunk"),
+    "corrupted recording": ("train", ["residential", "--preset", "tiny", "--human", "recorded:RUN", "--out", "T/runs"],
+                            lambda t, run: _truncate(sorted((run / "human").glob("chunk_*.npz"))[0]),
+                            "recording chunk"),
+    "demonstrations without a store": ("train", ["residential", "--preset", "tiny", "--method", "bc", "--demos",
+                                                 "T/nowhere", "--out", "T/runs"], None, "have no store/ chunks"),
     "resume of a folder that is no run": ("train", ["--resume", "T"], None, "is not a run folder (no config.toml)"),
     "output folder is an existing run": ("train", ["residential", "--preset", "tiny", "--out", "RUN"], None,
                                          "is a run folder; continue it with --resume"),
@@ -132,6 +137,7 @@ def _prepare(case: str, tmp_path: Path, base_run: Path) -> tuple[str, list[str],
     names = {"T": str(t), "RUN": str(run)}
     args = [names.get(a, a) for a in argv]
     args = [str(t) + a[1:] if a.startswith("T/") else a for a in args]
+    args = [a.replace(":RUN", ":" + str(run)) for a in args]
     return command, args, needle, t
 
 
