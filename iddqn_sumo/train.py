@@ -459,7 +459,7 @@ class Trainer:
                 # the human drives when the takeover controller says so (schedule, risk gate or free), within budget
                 a_human, intervened = self.takeover.act(self.step, self.episode, obs, info, self.human, lam)
                 if intervened and self.truth is not None:  # fork before the human's action: the agent alone
-                    self.truth.record(self.env, self.agent, a_agent, self.episode, self.step + 1)
+                    self.sumo_faults += self.truth.record(self.env, self.agent, a_agent, self.episode, self.step + 1)
                 action = a_human if intervened else a_agent
                 self.interventions_used = self.takeover.interventions_used
                 next_obs, reward, terminated, truncated, info = self.env.step(action)

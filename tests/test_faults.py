@@ -122,9 +122,11 @@ def test_a_training_run_survives_ten_faults(tmp_path: Path) -> None:
     from iddqn_sumo.store import read_store
     from iddqn_sumo.train import TrainConfig, Trainer, load_checkpoint
 
+    base = TrainConfig.preset("tiny")
     cfg = replace(
-        TrainConfig.preset("tiny"), total_steps=500, checkpoint_every=250,
+        base, total_steps=500, checkpoint_every=250,
         interventions=InterventionConfig(h_freq=100, h_steps=30, h_limit=5),
+        counterfactual=replace(base.counterfactual, enabled=False),  # every step call is a training step here
     )  # fmt: skip
     run = tmp_path / "run"
     trainer = Trainer(cfg, run)
@@ -155,3 +157,28 @@ def test_a_training_run_survives_ten_faults(tmp_path: Path) -> None:
         steps = data["step"][data["episode"] == e]
         assert steps.tolist() == list(range(1, len(steps) + 1))
     assert sorted(data["reset_episode"].tolist()) == sorted(set(data["episode"].tolist()) | {int(trainer.episode)})
+
+
+@pytest.mark.sumo
+def test_faults_inside_counterfactual_forks_are_counted_and_not_recorded(tmp_path: Path) -> None:
+    from iddqn_sumo.epm.truth import read_truth
+    from iddqn_sumo.schedules import InterventionConfig
+    from iddqn_sumo.store import read_store
+    from iddqn_sumo.train import TrainConfig, Trainer
+
+    cfg = replace(TrainConfig.preset("tiny"), total_steps=200,
+                  interventions=InterventionConfig(h_freq=100, h_steps=40, h_limit=2))  # fmt: skip
+    trainer = Trainer(cfg, tmp_path / "run")
+    # step calls: 1 = the reset; the first env step is an intervention step, its fork makes calls 2-5 (before the
+    # real step): a fault at call 3 falls inside the fork
+    sim.inject_faults([3])
+    try:
+        trainer.run(progress=False)
+    finally:
+        left = sim.pending_faults()
+        sim.inject_faults([])
+    assert left == 0 and trainer.sumo_faults == 1
+    truth = read_truth(tmp_path / "run" / "counterfactual")
+    assert truth is not None and 1 not in truth["env_step"].tolist()  # the faulted rollout is not a truth
+    data = read_store(tmp_path / "run" / "store")
+    assert data["env_step"].tolist() == list(range(1, 201))

@@ -105,11 +105,14 @@ def rollout(env: Any, agent: Any, first_action: int, horizon: int) -> dict[str, 
     actions = np.full(horizon, -1, np.int16)
     rewards = np.zeros(horizon, np.float32)
     frames = np.zeros((horizon, c, h, w), np.uint8)
-    total, crashed, n = 0.0, False, 0
+    total, crashed, n, fault = 0.0, False, 0, False
     with env.fork():
         a = int(first_action)
         for j in range(horizon):
             nxt, r, term, trunc, info = env.step(a)
+            if "sumo_error" in info:  # SUMO failed inside the fork: no truth to record (the restore still runs)
+                fault = True
+                break
             actions[j], rewards[j], frames[j] = a, r, env.rasterizer.last_clean
             n = j + 1
             if info["crashed"]:
@@ -119,7 +122,8 @@ def rollout(env: Any, agent: Any, first_action: int, horizon: int) -> dict[str, 
             if term or trunc:
                 break
             a = agent.greedy(nxt)
-    return {"actions": actions, "rewards": rewards, "frames": frames, "length": n, "crashed": crashed, "ret": total}
+    return {"actions": actions, "rewards": rewards, "frames": frames, "length": n, "crashed": crashed, "ret": total,
+            "fault": fault}  # fmt: skip
 
 
 class TruthRecorder:
@@ -141,13 +145,19 @@ class TruthRecorder:
         truncate_after(run_dir / "counterfactual", step)
         return cls(cfg, run_dir / "counterfactual")
 
-    def record(self, env: Any, agent: Any, a_agent: int, episode: int, env_step: int) -> None:
-        """Fork, roll the agent for the horizon, restore; ``env_step`` is the step counter after the real action."""
+    def record(self, env: Any, agent: Any, a_agent: int, episode: int, env_step: int) -> bool:
+        """Fork, roll the agent for the horizon, restore; ``env_step`` is the step counter after the real action.
+
+        Returns True when SUMO failed inside the fork; that rollout is not recorded (the caller counts the fault).
+        """
         r = rollout(env, agent, a_agent, self.cfg.horizon)
+        if r.pop("fault"):
+            return True
         r.update(episode=episode, env_step=env_step, step=env._steps + 1, light=env.rasterizer.light_index)
         self._rows.append(r)
         if len(self._rows) >= self.cfg.chunk:
             self.flush()
+        return False
 
     def flush(self) -> None:
         if not self._rows:
