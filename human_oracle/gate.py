@@ -35,21 +35,22 @@ from iddqn_sumo.config import _check
 class GateConfig:
     """Thresholds of the risk gate."""
 
-    max_lateral_error_m: float = 1.0
-    """Distance from the route's centre line beyond which the expert takes over (m)."""
-    max_heading_error_deg: float = 20.0
+    max_lateral_error_m: float = 0.6
+    """Distance from the route's centre line beyond which the expert takes over (m); on 3.5 m lanes a car 1.8 m
+    wide has a corner off the road at ~0.85 m."""
+    max_heading_error_deg: float = 12.0
     """Heading error beyond which the expert takes over (deg)."""
-    offroad_lateral_m: float = 1.8
-    """Lateral error that counts as leaving the lane, for the imminent off-road test (m)."""
+    offroad_lateral_m: float = 0.8
+    """Distance from the route that counts as leaving the road, for the imminent off-road test (m)."""
     horizon_s: float = 1.0
     """Look-ahead of the imminent off-road test (s)."""
     corridor_half_width_m: float = 1.6
     """Half-width of the corridor ahead in which obstacles count (m)."""
     ttc_s: float = 1.5
     """Time to collision with an obstacle in the corridor below which the expert takes over (s)."""
-    hand_back_lateral_m: float = 0.5
+    hand_back_lateral_m: float = 0.3
     """The expert hands back only once the lateral error is below this (m)."""
-    hand_back_heading_deg: float = 8.0
+    hand_back_heading_deg: float = 5.0
     """... and the heading error below this (deg)."""
     min_takeover_steps: int = 10
     """Shortest takeover (steps)."""

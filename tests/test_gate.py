@@ -29,10 +29,10 @@ def test_centred_state_is_safe_and_edge_state_is_not() -> None:
 
 def test_imminent_offroad() -> None:
     cfg = GateConfig()
-    # 0.8 m off centre, heading 15 deg further out at 10 m/s: 0.8 + 10 * 1 * sin(15 deg) = 3.39 m > 1.8 m
-    assert risk_reason(info(lat=0.8, head_deg=15, speed_kmh=36), cfg) == "offroad_ahead"
-    # the same heading back toward the centre is fine
-    assert risk_reason(info(lat=0.8, head_deg=-5, speed_kmh=36), cfg) == ""
+    # 0.5 m off centre, heading 10 deg further out at 10 m/s: 0.5 + 10 * 1 * sin(10 deg) = 2.24 m > 0.8 m
+    assert risk_reason(info(lat=0.5, head_deg=10, speed_kmh=36), cfg) == "offroad_ahead"
+    # heading 5 deg back toward the centre: |0.5 - 10 t sin(5 deg)| <= 0.5 m over the next second
+    assert risk_reason(info(lat=0.5, head_deg=-5, speed_kmh=36), cfg) == ""
 
 
 def test_obstacle_time_to_collision_by_hand() -> None:
@@ -53,10 +53,10 @@ def test_hysteresis_and_budget() -> None:
     # still in control while the minimum takeover runs, even once calm
     assert gate.update(info()) and gate.update(info())
     assert not gate.update(info())  # 3 steps in control and calm: hand back
-    # not calm enough to hand back: 0.7 m is below the takeover threshold but above the hand-back one
+    # not calm enough to hand back: 0.45 m is below the takeover threshold but above the hand-back one
     assert gate.update(info(lat=1.2))
     for _ in range(5):
-        assert gate.update(info(lat=0.7))
+        assert gate.update(info(lat=0.45))
     assert gate.takeovers == 2
     gate.reset()
     assert not gate.update(info(lat=1.5), allowed=False)  # a spent budget forbids a new takeover

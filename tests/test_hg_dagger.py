@@ -29,7 +29,7 @@ class Expert:
 
 def test_expert_takes_full_control_when_unsafe_and_only_its_steps_count() -> None:
     """A 1-D toy road: action 20 moves the car 0.4 m left, action 10 0.4 m right; episodes of 40 steps."""
-    gate_cfg = GateConfig(min_takeover_steps=2, max_lateral_error_m=1.0, hand_back_lateral_m=0.3)
+    gate_cfg = GateConfig(min_takeover_steps=2, max_lateral_error_m=1.0, hand_back_lateral_m=0.3, offroad_lateral_m=1.5)
     cfg = HGDAggerConfig(samples_per_iteration=25, max_steps_per_iteration=1_000, gate=gate_cfg)
     log: list[tuple[int, int, int, bool]] = []
     state = {"lat": 0.0, "t": 0}
