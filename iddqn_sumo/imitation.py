@@ -38,7 +38,6 @@ from .agents.hg_dagger import IterationStats, run_iteration, takeover_indices
 from .config import ObsConfig
 from .dataset import Aggregate, StoreDataset
 from .env import DrivingEnv
-from .errors import ConfigError
 from .runfiles import remove_partial_files
 from .store import StoreWriter, chunk_paths, read_store, truncate_after
 from .train import (
@@ -48,7 +47,7 @@ from .train import (
     _csv_append,
     _csv_truncate,
     ensure_demonstrations,
-    load_checkpoint,
+    load_resume_state,
     save_checkpoint,
 )  # fmt: skip
 
@@ -119,14 +118,7 @@ class ImitationTrainer:
             save_checkpoint(self.dir / "checkpoints" / f"iteration_{self.iteration:02d}.pt", self.state())
 
     def _resume(self) -> None:
-        state = load_checkpoint(self.dir / "checkpoints" / "latest.pt")
-        try:
-            self.agent.load_state_dict(state["agent"])
-        except (RuntimeError, KeyError) as e:
-            raise ConfigError(
-                f"checkpoint of {self.dir} does not fit this config ({str(e).splitlines()[0][:120]}); "
-                "resume with the run's own config.toml"
-            ) from None
+        state = load_resume_state(self.dir, self.agent)
         self.step = int(state["step"])
         self.episode = int(state["episode"])
         self.iteration = int(state["iteration"])

@@ -198,6 +198,19 @@ def state_dict_problem(error: Exception) -> str:
     return (telling or lines or [type(error).__name__])[0][:160]
 
 
+def load_resume_state(run_dir: Path, agent: Any) -> dict[str, Any]:
+    """``latest.pt`` of a run, its agent weights loaded into ``agent``; a checkpoint that does not fit is one line."""
+    state = load_checkpoint(run_dir / "checkpoints" / "latest.pt")
+    try:
+        agent.load_state_dict(state["agent"])
+    except (RuntimeError, KeyError) as e:
+        raise ConfigError(
+            f"checkpoint of {run_dir} does not fit this config ({state_dict_problem(e)}); was it written "
+            "with another preset? resume with the run's own config.toml and checkpoints"
+        ) from None
+    return state
+
+
 def run_dir_name(cfg: TrainConfig, root: Path) -> Path:
     """``root/{scenario}__{method}__{seed}__{stamp}`` (a suffix -2, -3, ... if started in the same second)."""
     scen = Path(cfg.scenario).name.removesuffix(".xml").removesuffix(".net")
@@ -384,14 +397,7 @@ class Trainer:
             save_checkpoint(self.dir / "checkpoints" / f"step_{self.step:08d}.pt", state)
 
     def _resume(self) -> None:
-        state = load_checkpoint(self.dir / "checkpoints" / "latest.pt")
-        try:
-            self.agent.load_state_dict(state["agent"])
-        except (RuntimeError, KeyError) as e:
-            raise ConfigError(
-                f"checkpoint of {self.dir} does not fit this config ({state_dict_problem(e)}); was it written "
-                "with another preset? resume with the run's own config.toml and checkpoints"
-            ) from None
+        state = load_resume_state(self.dir, self.agent)
         self.step = int(state["step"])
         self.episode = int(state["episode"])
         self.interventions_used = int(state["interventions_used"])
