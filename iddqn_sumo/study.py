@@ -185,6 +185,14 @@ def train_config(study: StudyConfig, cell: Cell) -> Any:
     over = _deep(study.config, cell.variant.config)
     over = _deep(over, {"scenario": study.train_scenario, "method": cell.variant.method, "seed": cell.seed,
                         "total_steps": cell.steps})  # fmt: skip
+    lam = cell.variant.lambda_h
+    if lam:  # the same schedule train's --lambda-h gives, so train.toml is the whole config
+        try:
+            named = lam in ("decay", "adaptive")
+            schedule = {"schedule": lam} if named else {"schedule": "constant", "value": float(lam)}
+        except ValueError:
+            raise ConfigError(f"cell {cell.id}: lambda_h {lam!r} is not 'decay', 'adaptive' or a number") from None
+        over = _deep(over, {"lambda_h": schedule})
     try:
         return merge(TrainConfig.preset(study.preset), over)
     except ConfigError as e:
