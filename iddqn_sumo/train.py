@@ -563,8 +563,10 @@ class Trainer:
         assert isinstance(self.replay, DQfDReplay)
         cfg = self.cfg.dqfd
         rows = []
-        for u in tqdm(range(cfg.pretrain_updates), desc="pre-training", disable=not progress, file=sys.stderr,
-                      mininterval=1.0):  # fmt: skip
+        # a run stopped during pre-training resumes it where it stopped (no RL update happens before its end)
+        for u in tqdm(range(self.agent.updates, cfg.pretrain_updates), desc="pre-training", disable=not progress,
+                      file=sys.stderr, mininterval=1.0, initial=self.agent.updates,
+                      total=cfg.pretrain_updates):  # fmt: skip
             if self._stop:
                 return
             batch = self.replay.sample(cfg.batch_size, self.replay_rng, demo_only=True)

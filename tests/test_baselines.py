@@ -160,3 +160,27 @@ def test_hg_dagger_resumes_after_its_last_completed_fit(demos: Path, tmp_path: P
     data = read_store(run / "store")
     assert data["env_step"].tolist() == list(range(1, int(it[2]["env_step"]) + 1))
     assert len(set(data["reset_episode"].tolist())) == len(data["reset_episode"])
+
+
+def test_dqfd_stopped_during_pretraining_resumes_it_where_it_stopped(demos: Path, tmp_path: Path) -> None:
+    cfg = _cfg("dqfd", demos, total_steps=40)
+    cfg = replace(cfg, dqfd=replace(cfg.dqfd, pretrain_updates=60))
+    run = tmp_path / "run"
+    run.mkdir()
+    save_toml(cfg, run / "config.toml")
+    trainer = make_trainer(cfg, run)
+    update = trainer.agent.update
+
+    def stop_at_25(batch: dict) -> tuple:
+        out = update(batch)
+        trainer._stop = trainer.agent.updates == 25  # as Ctrl-C would, between two updates
+        return out
+
+    trainer.agent.update = stop_at_25
+    trainer.run(progress=False)
+    state = load_checkpoint(run / "checkpoints" / "latest.pt")
+    assert state["agent"]["updates"] == 25 and not state["pretrained"] and state["step"] == 0
+    make_trainer(cfg, run, resume=True).run(progress=False)
+    state = load_checkpoint(run / "checkpoints" / "latest.pt")
+    assert state["pretrained"] and state["step"] == 40
+    assert state["agent"]["updates"] == 60 + 40 // 4  # exactly the configured pre-training, then the RL updates
