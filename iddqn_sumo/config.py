@@ -451,15 +451,21 @@ def save_toml(cfg: Any, path: str | Path) -> None:
     atomic_write_text(Path(path), tomli_w.dumps(to_dict(cfg)))
 
 
+def read_toml(path: str | Path, what: str = "config file") -> dict[str, Any]:
+    """The tables of a TOML file; a missing or malformed file is a one-line ConfigError naming ``what`` it is."""
+    path = Path(path)
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ConfigError(f"{what} {path} does not exist; check the path") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+        raise ConfigError(f"{what} {path} is not valid TOML ({e}); fix the syntax") from None
+
+
 def load_toml(cls: type[T], path: str | Path) -> T:
     """Load a config dataclass from TOML; keys that are absent keep their defaults."""
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ConfigError(f"config file {path} does not exist; check the path") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
-        raise ConfigError(f"config file {path} is not valid TOML ({e}); fix the syntax") from None
+    data = read_toml(path)
     try:
         return from_dict(cls, data)
     except ConfigError as e:

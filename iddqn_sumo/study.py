@@ -34,13 +34,12 @@ import subprocess
 import sys
 import threading
 import time
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 from .cli import run_cli
-from .config import _check, atomic_write_text, from_dict, merge, save_toml
+from .config import _check, atomic_write_text, from_dict, merge, read_toml, save_toml
 from .errors import ConfigError, IddqnSumoError
 
 CELL_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
@@ -140,12 +139,7 @@ def _table(data: dict[str, Any], key: str, where: str) -> dict[str, Any]:
 def load_study(path: str | Path) -> StudyConfig:
     """Parse and validate a study TOML; every cell's TrainConfig is built once, so a bad override fails here."""
     path = Path(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ConfigError(f"study file {path} does not exist; check the path") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
-        raise ConfigError(f"study file {path} is not valid TOML ({e}); fix the syntax") from None
+    data = read_toml(path, "study file")
     try:
         head = dict(data.get("study", {}))
         unknown = sorted(set(data) - {"study", "variants"})
