@@ -141,7 +141,7 @@ def build(study_out: Path, out: Path) -> list[Block]:
         else:
             blocks.append(("p", "The EPM summaries hold no agreement rates."))
     else:
-        blocks.append(("p", "No run has `epm/summary.json`: the EPM stage has not run (or is not installed)."))
+        blocks.append(("p", "No run has `epm/report.json`: the EPM stage has not run (or is not installed)."))
 
     blocks.append(("h2", "Configs used"))
     (out / "configs").mkdir(parents=True, exist_ok=True)

@@ -2,7 +2,7 @@
 
 Everything the analysis shows comes from these files only: ``cells/{cell}/cell.json`` (the runner's label of the
 cell: variant, method, seed, figure groups) and the run folder's ``metrics/episodes.csv``,
-``metrics/iterations.csv``, ``eval/{scenario}/episodes.csv`` and ``epm/summary.json``. Columns are read by name;
+``metrics/iterations.csv``, ``eval/{scenario}/episodes.csv`` and ``epm/report.json``. Columns are read by name;
 extra columns are ignored and optional ones may be missing.
 """
 
@@ -86,8 +86,9 @@ def eval_episodes(run: Run, scenario: str) -> dict[str, np.ndarray]:
 
 
 def epm_summary(run: Run) -> dict[str, Any] | None:
-    """``epm/summary.json`` of the run, or None when the EPM has not run."""
-    path = run.run_dir / "epm" / "summary.json"
+    """``epm/report.json`` (what ``python -m iddqn_sumo.epm evaluate`` writes) of the run, or None when the EPM
+    has not run."""
+    path = run.run_dir / "epm" / "report.json"
     return json.loads(path.read_text()) if path.is_file() else None
 
 

@@ -84,14 +84,17 @@ def _flatten(d: dict[str, Any], prefix: str = "") -> dict[str, float]:
         key = f"{prefix}{k}"
         if isinstance(v, dict):
             out.update(_flatten(v, key + "."))
+        elif isinstance(v, list) and len(v) == 2 and all(isinstance(x, int | float) for x in v):
+            if math.isfinite(float(v[0])):  # the EPM table's [value, +-] pairs: the value
+                out[key] = float(v[0])
         elif isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(float(v)):
             out[key] = float(v)
     return out
 
 
 def epm_table(runs: list[Run]) -> list[dict[str, Any]]:
-    """Per variant and EPM metric (every number in ``epm/summary.json``, nested keys joined by '.'):
-    mean and std over the seeds that have it. Empty when no run has an EPM summary."""
+    """Per variant and EPM metric (every number in ``epm/report.json``, nested keys joined by '.', of a
+    [value, ±] pair the value): mean and std over the seeds that have it. Empty when no run has an EPM summary."""
     rows = []
     for v in variants(runs):
         mine = of_variant(runs, v)

@@ -8,6 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
+from iddqn_sumo.epm.report import write_report
+
 EPISODE_FIELDS = ("episode", "env_step", "return", "length", "success", "crashed", "crash_kind",
                   "truncation_reason", "human_steps", "interventions_used", "epsilon", "lambda_h", "mean_loss",
                   "light", "data_steps", "an_extra_column")  # fmt: skip
@@ -80,8 +82,32 @@ def make_study(root: Path, variants: dict[str, tuple[str, list[str], str]] | Non
                     for k in range(4)
                 ])  # fmt: skip
             if method == "iddqn":
-                (run / "epm").mkdir()
-                (run / "epm" / "summary.json").write_text(json.dumps(
-                    {"agreement": {"human": 0.8 + 0.1 * seed, "counterfactual": 0.7}, "classifier_f1": 0.9,
-                     "note": "text is ignored"}))  # fmt: skip
+                write_report(run / "epm", epm_summary(run, seed))
     return root
+
+
+def epm_summary(run: Path, seed: int) -> dict:
+    """A summary in the shape ``python -m iddqn_sumo.epm evaluate`` writes (its ``write_report`` writes the file)."""
+    column = {
+        "transitions": 500,
+        "episodes": 10,
+        "crashes": 9,
+        "accuracy": [0.9, 0.02],
+        "f1": [0.8 + 0.1 * seed, 0.05],
+        "ssim_loss": [0.3, 0.01],
+        "reward_mae": [0.05, 0.01],
+        "frame_mae": [0.02, 0.001],
+        "copy_frame_mae": [0.03, 0.001],
+        "copy_ssim_loss": [0.4, 0.02],
+        "precision": 0.9,
+        "recall": 0.7,
+    }
+    return {
+        "run": str(run), "horizon": 10, "models": str(run / "epm" / "models.pt"), "table": {"training env": column},
+        "algorithm2": {"n": 40, "agreement": 0.8 + 0.1 * seed, "ties": 2, "pred_crash_rate": 0.25,
+                       "mean_human": 1.5, "mean_agent": 1.0},
+        "truth": {"matched": 40, "true_human_agreement": 0.7, "verdict_agreement_open": 0.75,
+                  "verdict_agreement_closed": 0.6, "ret_mae": 0.4, "crash_accuracy": 0.8, "crash_f1": 0.5,
+                  "true_crash_rate": 0.2, "pred_crash_rate": 0.25},
+        "gallery": [],
+    }  # fmt: skip

@@ -107,10 +107,16 @@ def test_human_budget_and_epm_tables(study: Path) -> None:
     assert hb["hg-dagger"]["takeovers"] == pytest.approx(5.5)  # seeds: 3 + 2 and 4 + 2
     assert hb["hg-dagger"]["expert_steps"] == 70.0
     epm = {(r["variant"], r["metric"]): r for r in tables.epm_table(rs)}
-    a = epm[("iddqn-decay", "agreement.human")]
+    a = epm[("iddqn-decay", "algorithm2.agreement")]
     assert a["seeds"] == 2 and a["mean"] == pytest.approx(0.85) and a["std"] == pytest.approx(0.05)
-    assert ("iddqn-decay", "note") not in epm and ("ddqn", "agreement.human") not in epm
-    assert {r["metric"] for r in tables.agreement_rates(rs)} == {"agreement.human", "agreement.counterfactual"}
+    f1 = epm[("iddqn-decay", "table.training env.f1")]  # a [value, +-] pair: the value, over seeds
+    assert f1["mean"] == pytest.approx(0.85) and f1["std"] == pytest.approx(0.05)
+    assert epm[("iddqn-decay", "truth.verdict_agreement_closed")]["mean"] == pytest.approx(0.6)
+    assert ("iddqn-decay", "run") not in epm and ("ddqn", "algorithm2.agreement") not in epm
+    assert {r["metric"] for r in tables.agreement_rates(rs)} == {
+        "algorithm2.agreement", "truth.true_human_agreement", "truth.verdict_agreement_open",
+        "truth.verdict_agreement_closed",
+    }  # fmt: skip
 
 
 def test_learning_curve_known_numbers(study: Path) -> None:
