@@ -24,6 +24,7 @@ from iddqn_sumo.config import atomic_write_text
 from iddqn_sumo.errors import ConfigError
 from iddqn_sumo.study import git_commit
 
+from .claims import METRICS, check_claims, paper_comparison, tally
 from .figures import TITLES, learning_curve_figure, save_figure
 from .runs import episodes, groups, load_runs
 from .tables import HUMAN_COLUMNS, TABLE_III_COLUMNS, agreement_rates, epm_table, fmt, human_budget, table_iii
@@ -62,6 +63,39 @@ def machine() -> dict[str, str]:
 
 def _rows(rows: list[dict[str, Any]], columns: tuple[str, ...]) -> list[list[str]]:
     return [[fmt(r.get(c, float("nan"))) for c in columns] for r in rows]
+
+
+def _ci(row: dict[str, Any], metric: str) -> str:
+    if row[f"{metric}_verdict"] == "not run":
+        return "-"
+    d, lo, hi = (row[f"{metric}_{k}"] for k in ("diff", "lo", "hi"))
+    return f"{d:+.1f} [{lo:+.1f}, {hi:+.1f}] {row[f'{metric}_verdict']}"
+
+
+def claim_blocks(runs: list[Any]) -> list[Block]:
+    """The paper's Table III beside ours, and each of the paper's pairwise claims with its verdict."""
+    blocks: list[Block] = [("h2", "Claims of the paper")]
+    blocks.append(("p", "The paper's Table III (AirSim, its seeds) beside ours: mean ± std of the evaluation "
+                        "returns and the rank among the paper's seven methods (ours: among those run)."))  # fmt: skip
+    comp = []
+    for r in paper_comparison(runs):
+        ours = "-" if not r["seeds"] else f"{r['mean']:.1f} ± {r['std']:.1f}"
+        comp.append([r["variant"], r["scenario"], f"{r['paper_mean']:.1f} ± {r['paper_std']:.1f}",
+                     str(r["paper_rank"]), ours, fmt(r["rank"]), str(r["seeds"])])  # fmt: skip
+    blocks.append(("table", ["variant", "env", "paper", "paper rank", "ours", "our rank", "seeds"], comp))
+    rows = check_claims(runs)
+    blocks.append(("p", "Each claim as 'better > worse': the difference of mean returns, its 95 % hierarchical "
+                        "bootstrap interval (seeds, then episodes within seeds; 10,000 resamples) and the verdict: "
+                        "supported (interval above 0), contradicted (below 0), not resolved (holds 0). training = "
+                        "training episodes in the last 20 % of each run's env steps (RL methods only)."))  # fmt: skip
+    blocks.append(("table", ["claim", "paper says", "better > worse", *METRICS],
+                   [[r["id"], r["text"], f"{r['better']} > {r['worse']}", *(_ci(r, m) for m in METRICS)]
+                    for r in rows]))  # fmt: skip
+    counts = tally(rows)
+    blocks.append(("table", ["metric", "supported", "not resolved", "contradicted", "not run"],
+                   [[m, *(str(c[v]) for v in ("supported", "not resolved", "contradicted", "not run"))]
+                    for m, c in counts.items()]))  # fmt: skip
+    return blocks
 
 
 def build(study_out: Path, out: Path) -> list[Block]:
@@ -116,6 +150,8 @@ def build(study_out: Path, out: Path) -> list[Block]:
     blocks.append(("table", ["variant", "env", "seeds", "episodes", "mean ± std", "IQM", "IQM 95 % CI low",
                              "IQM 95 % CI high", "success", "crashes"],
                    _rows(t3, tuple(c for c in TABLE_III_COLUMNS if c != "std"))))  # fmt: skip
+
+    blocks += claim_blocks(runs)
 
     blocks.append(("h2", "Human budget"))
     blocks.append(

@@ -141,9 +141,10 @@ def test_report_writes_every_figure_and_table(study: Path, tmp_path: Path) -> No
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f"figures/curves_{g}.png" in md and f"figures/curves_{g}.png" in page
     for heading in ("Table III", "Human budget", "Evaluation Prediction Module", "Agreement rates", "Machine",
-                    "Configs used"):  # fmt: skip
+                    "Configs used", "Claims of the paper"):  # fmt: skip
         assert heading in md and heading in page
     assert "235.0 ± 22.9" in md and "abc123" in md and "synthetic" in md
+    assert "| C1 | " in md and "-100.0 [" in md and "contradicted" in md  # decay vs 1.0 on the synthetic study
     assert (out / "configs" / "ddqn__s0.toml").is_file() and (out / "configs" / "study.toml").is_file()
 
 
