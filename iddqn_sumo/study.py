@@ -96,6 +96,10 @@ class StudyConfig:
     """Processes per evaluation (1)."""
     epm: bool = True
     """Run the EPM stages for iDDQN cells (skipped when iddqn_sumo.epm is not installed)."""
+    epm_variants: tuple[str, ...] = ()
+    """iDDQN variants whose cells get the EPM stages (() = every iDDQN variant)."""
+    epm_config: dict[str, Any] = field(default_factory=dict)
+    """EPMConfig overrides of the EPM's ``fast`` preset (a nested TOML table), e.g. ``{predictive = {epochs = 2}}``."""
     threads_per_job: int = 1
     """OMP/MKL threads of each stage process (0 = library default) (1)."""
     config: dict[str, Any] = field(default_factory=dict)
@@ -112,6 +116,10 @@ class StudyConfig:
         names = [v.name for v in self.variants]
         dup = sorted({n for n in names if names.count(n) > 1})
         _check(not dup, f"variant names must be unique; {dup[0] if dup else ''!r} appears twice")
+        iddqn = [v.name for v in self.variants if v.method == "iddqn"]
+        bad = [n for n in self.epm_variants if n not in iddqn] if self.variants else []  # (variants come last)
+        _check(not bad, f"epm_variants: {bad[0] if bad else ''!r} is not an iddqn variant of the study")
+        _check(isinstance(self.epm_config, dict), "study.epm_config must be a table")
 
 
 @dataclass(frozen=True)
@@ -145,6 +153,7 @@ def load_study(path: str | Path) -> StudyConfig:
         unknown = sorted(set(data) - {"study", "variants"})
         _check(not unknown, f"unknown top-level key {unknown[0] if unknown else ''!r}; use [study] and [[variants]]")
         common = _table(head, "config", "study.")
+        epm_over = _table(head, "epm_config", "study.")
         raw = data.get("variants", [])
         _check(isinstance(raw, list) and len(raw) >= 1, "the study needs at least one [[variants]] table")
         variants = []
@@ -152,9 +161,12 @@ def load_study(path: str | Path) -> StudyConfig:
             v = dict(v)
             cfg = _table(v, "config", f"variants[{i}].")
             variants.append(dataclasses.replace(from_dict(VariantConfig, v, f"variants[{i}]"), config=cfg))
-        study = dataclasses.replace(from_dict(StudyConfig, head, "study"), config=common, variants=tuple(variants))
+        study = dataclasses.replace(from_dict(StudyConfig, head, "study"), config=common, variants=tuple(variants),
+                                    epm_config=epm_over)  # fmt: skip
         for cell in cells(study):
             train_config(study, cell)
+        if study.epm and epm_available():
+            epm_config(study)
     except ConfigError as e:
         raise ConfigError(f"study file {path}: {e}") from None
     return study
@@ -213,9 +225,18 @@ def git_commit(repo: Path | None = None) -> str:
 def stage_names(study: StudyConfig, cell: Cell) -> list[str]:
     """The cell's stages in order."""
     names = ["train"] + [f"eval-{s}" for s in study.eval_scenarios]
-    if study.epm and cell.variant.method == "iddqn":
+    chosen = cell.variant.name in (study.epm_variants or (cell.variant.name,))
+    if study.epm and cell.variant.method == "iddqn" and chosen:
         names += ["epm-train", "epm-evaluate"]
     return names
+
+
+def epm_config(study: StudyConfig) -> Any:
+    """The EPMConfig of the study's EPM stages: the EPM's ``fast`` preset with ``study.epm_config`` over it."""
+    from .config import to_dict
+    from .epm.config import EPMConfig
+
+    return from_dict(EPMConfig, _deep(to_dict(EPMConfig.fast()), study.epm_config), "study.epm_config")
 
 
 def epm_available() -> bool:
@@ -315,7 +336,12 @@ class Runner:
                      str(self.study.eval_episodes), "--workers", str(self.study.eval_workers)]]  # fmt: skip
         if not epm_available():
             return None
-        return [[py, "-m", "iddqn_sumo.epm", stage.removeprefix("epm-"), str(run)]]
+        if stage == "epm-train":
+            path = self.out / "cells" / cell.id / "epm.toml"
+            if not path.is_file():
+                save_toml(epm_config(self.study), path)
+            return [[py, "-m", "iddqn_sumo.epm", "train", str(run), "--config", str(path), "--no-progress"]]
+        return [[py, "-m", "iddqn_sumo.epm", "evaluate", str(run), "--no-progress"]]
 
     def _check_trained(self, cell: Cell, cell_dir: Path) -> None:
         """An RL run that exited 0 must have reached its total steps (train also exits 0 after a Ctrl-C)."""

@@ -108,10 +108,36 @@ def test_epm_stage_skipped_when_not_installed(tmp_path: Path, monkeypatch: pytes
     monkeypatch.setattr(st, "epm_available", lambda: False)
     assert runner._commands(cell, "epm-train", cdir) is None
     monkeypatch.setattr(st, "epm_available", lambda: True)
-    assert runner._commands(cell, "epm-evaluate", cdir)[0][-2:] == [
+    assert runner._commands(cell, "epm-evaluate", cdir)[0][-3:] == [
         "evaluate",
         str(cdir / "run" / "residential__iddqn__0__x"),
+        "--no-progress",
     ]
+
+
+def test_epm_variants_and_config(tmp_path: Path) -> None:
+    from iddqn_sumo.config import load_toml
+    from iddqn_sumo.epm.config import EPMConfig
+
+    text = TINY.replace("epm = false", 'epm = true\nepm_variants = ["iddqn-1.0"]\n'
+                        "[study.epm_config]\nmax_transitions = 800\npredictive = { epochs = 1 }")  # fmt: skip
+    text += '[[variants]]\nname = "iddqn-0.5"\nmethod = "iddqn"\nlambda_h = "0.5"\n'
+    s = st.load_study(_write(tmp_path, text))
+    by = {c.id: c for c in st.cells(s)}
+    assert st.stage_names(s, by["iddqn-1.0__s0"])[-2:] == ["epm-train", "epm-evaluate"]
+    assert st.stage_names(s, by["iddqn-0.5__s0"]) == ["train", "eval-residential"]  # not among epm_variants
+    cdir = tmp_path / "out" / "cells" / "iddqn-1.0__s0"
+    (cdir / "run" / "residential__iddqn__0__x").mkdir(parents=True)
+    argv = st.Runner(s, tmp_path / "out", log=lambda line: None)._commands(by["iddqn-1.0__s0"], "epm-train", cdir)[0]
+    assert argv[argv.index("--config") + 1] == str(cdir / "epm.toml")
+    cfg = load_toml(EPMConfig, cdir / "epm.toml")  # the fast preset with the study's overrides on top
+    fast = EPMConfig.fast()
+    assert cfg.max_transitions == 800 and cfg.predictive.epochs == 1
+    assert cfg.classifier == fast.classifier and cfg.predictive.channels == fast.predictive.channels
+    for bad, match in ((TINY.replace("epm = false", 'epm_variants = ["ddqn"]'), "not an iddqn variant"),
+                       (TINY.replace("epm = false", "[study.epm_config]\nhorizon = 0"), "horizon")):  # fmt: skip
+        with pytest.raises(ConfigError, match=match):
+            st.load_study(_write(tmp_path, bad, "bad.toml"))
 
 
 def test_another_study_in_the_same_out_is_refused(tmp_path: Path) -> None:
