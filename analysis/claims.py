@@ -6,7 +6,8 @@ outperformed the baselines", ...) is written as ``better > worse`` on a metric:
 * ``residential`` / ``coastal``: the greedy evaluation returns on the training / testing env (Table III);
 * ``training``: the training episodes that ended in the last 20 % of each run's env steps (the end of the
   learning curves of Figures 3 and 4). Only for RL methods: BC's and HG-DAgger's "training episodes" are greedy
-  rollouts on another step scale, so the column is '-' for a claim that involves them.
+  rollouts on another step scale, so the column is '-' for a claim that involves them. A run still training
+  does not count (the end of its curve is not the end of training).
 
 The difference of the means (better - worse) gets a 95 % percentile bootstrap interval that is *hierarchical*:
 each resample draws the seeds of each method with replacement, then each drawn seed's episodes with
@@ -30,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from .runs import Run, episodes, eval_episodes, of_variant
+from .runs import Run, episodes, eval_episodes, of_variant, trained
 from .stats import CONFIDENCE, N_RESAMPLES, _percentile_interval
 
 PAPER_TABLE_III: dict[str, tuple[tuple[float, float], tuple[float, float]]] = {
@@ -88,7 +89,7 @@ def per_seed_returns(runs: list[Run], variant: str, metric: str) -> list[np.ndar
     out = []
     for r in of_variant(runs, variant):
         if metric == "training":
-            if r.method in IMITATION:
+            if r.method in IMITATION or not trained(r):
                 continue
             e = episodes(r)
             if "return" not in e or "env_step" not in e or not len(e["env_step"]):

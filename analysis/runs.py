@@ -92,6 +92,11 @@ def epm_summary(run: Run) -> dict[str, Any] | None:
     return json.loads(path.read_text()) if path.is_file() else None
 
 
+def trained(run: Run) -> bool:
+    """Whether the run's training finished (the cell is complete, or its ``train`` stage is marked done)."""
+    return run.complete or (run.run_dir.parent.parent / "stages" / "train.json").is_file()
+
+
 def load_runs(study_out: str | Path) -> list[Run]:
     """Every cell of a study output folder that has a run folder, in the study's order of variants and seeds."""
     root = Path(study_out) / "cells"

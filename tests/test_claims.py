@@ -65,3 +65,15 @@ def test_paper_comparison_ranks(tmp_path: Path) -> None:
     assert rows[("hg-dagger", "coastal")]["rank"] == 1 and rows[("iddqn-decay", "coastal")]["rank"] == 4
     assert rows[("iddqn-decay", "residential")]["mean"] == pytest.approx(35.0)  # 0..30 and 40..70
     assert math.isnan(rows[("bc", "residential")]["mean"]) and rows[("bc", "residential")]["seeds"] == 0
+
+
+def test_a_run_still_training_has_no_training_verdict(tmp_path: Path) -> None:
+    study = make_study(tmp_path / "study")
+    (study / "cells" / "iddqn-1.0__s1" / "complete.json").unlink()  # seed 1 of iddqn-1.0 is still training
+    rs = runs.load_runs(study)
+    row = [r for r in claims.check_claims(rs) if (r["better"], r["worse"]) == ("iddqn-decay", "iddqn-1.0")][0]
+    assert row["training_seeds"] == (2, 1) and row["residential_seeds"] == (2, 2)
+    (study / "cells" / "iddqn-1.0__s1" / "stages").mkdir()
+    (study / "cells" / "iddqn-1.0__s1" / "stages" / "train.json").write_text("{}")  # training done, EPM pending
+    row = [r for r in claims.check_claims(runs.load_runs(study)) if r["worse"] == "iddqn-1.0"][0]
+    assert row["training_seeds"] == (2, 2)
