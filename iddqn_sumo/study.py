@@ -29,6 +29,7 @@ import importlib.util
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -98,6 +99,9 @@ class StudyConfig:
     """Run the EPM stages for iDDQN cells (skipped when iddqn_sumo.epm is not installed)."""
     epm_variants: tuple[str, ...] = ()
     """iDDQN variants whose cells get the EPM stages (() = every iDDQN variant)."""
+    epm_test_episodes: int = 0
+    """Scripted-driver episodes (with exploration bursts) collected on every eval scenario but the training one,
+    for the EPM table's testing-env columns (0 = none) (1)."""
     epm_config: dict[str, Any] = field(default_factory=dict)
     """EPMConfig overrides of the EPM's ``fast`` preset (a nested TOML table), e.g. ``{predictive = {epochs = 2}}``."""
     threads_per_job: int = 1
@@ -113,6 +117,7 @@ class StudyConfig:
         _check(len(self.seeds) >= 1, "study seeds: give at least one seed")
         _check(self.eval_episodes >= 1 and self.eval_workers >= 1, "eval_episodes and eval_workers must be >= 1")
         _check(self.threads_per_job >= 0, "threads_per_job must be >= 0")
+        _check(self.epm_test_episodes >= 0, "epm_test_episodes must be >= 0")
         names = [v.name for v in self.variants]
         dup = sorted({n for n in names if names.count(n) > 1})
         _check(not dup, f"variant names must be unique; {dup[0] if dup else ''!r} appears twice")
@@ -227,8 +232,15 @@ def stage_names(study: StudyConfig, cell: Cell) -> list[str]:
     names = ["train"] + [f"eval-{s}" for s in study.eval_scenarios]
     chosen = cell.variant.name in (study.epm_variants or (cell.variant.name,))
     if study.epm and cell.variant.method == "iddqn" and chosen:
-        names += ["epm-train", "epm-evaluate"]
+        names += ["epm-train", *(f"epm-collect-{s}" for s in epm_test_scenarios(study)), "epm-evaluate"]
     return names
+
+
+def epm_test_scenarios(study: StudyConfig) -> list[str]:
+    """The scenarios the EPM's testing-env columns come from (none unless ``epm_test_episodes`` > 0)."""
+    if not study.epm_test_episodes:
+        return []
+    return [s for s in study.eval_scenarios if s != study.train_scenario]
 
 
 def epm_config(study: StudyConfig) -> Any:
@@ -341,7 +353,15 @@ class Runner:
             if not path.is_file():
                 save_toml(epm_config(self.study), path)
             return [[py, "-m", "iddqn_sumo.epm", "train", str(run), "--config", str(path), "--no-progress"]]
-        return [[py, "-m", "iddqn_sumo.epm", "evaluate", str(run), "--no-progress"]]
+        if stage.startswith("epm-collect-"):
+            scen = stage.removeprefix("epm-collect-")
+            out = run / "epm" / f"test_{scen}"
+            if out.exists():  # a collection that did not finish (its stage has no marker): start it again
+                shutil.rmtree(out)
+            return [[py, "-m", "iddqn_sumo.epm", "collect", str(run), "--scenario", scen, "--episodes",
+                     str(self.study.epm_test_episodes), "--out", str(out), "--no-progress"]]  # fmt: skip
+        tests = [a for s in epm_test_scenarios(self.study) for a in ("--test-store", str(run / "epm" / f"test_{s}"))]
+        return [[py, "-m", "iddqn_sumo.epm", "evaluate", str(run), *tests, "--no-progress"]]
 
     def _check_trained(self, cell: Cell, cell_dir: Path) -> None:
         """An RL run that exited 0 must have reached its total steps (train also exits 0 after a Ctrl-C)."""

@@ -134,7 +134,10 @@ def test_epm_variants_and_config(tmp_path: Path) -> None:
     fast = EPMConfig.fast()
     assert cfg.max_transitions == 800 and cfg.predictive.epochs == 1
     assert cfg.classifier == fast.classifier and cfg.predictive.channels == fast.predictive.channels
+    argv = st.Runner(s, tmp_path / "out", log=lambda line: None)._commands(by["iddqn-1.0__s0"], "epm-evaluate", cdir)[0]
+    assert "--test-store" not in argv
     for bad, match in ((TINY.replace("epm = false", 'epm_variants = ["ddqn"]'), "not an iddqn variant"),
+                       (TINY.replace("epm = false", "epm_test_episodes = -1"), "epm_test_episodes"),
                        (TINY.replace("epm = false", "[study.epm_config]\nhorizon = 0"), "horizon")):  # fmt: skip
         with pytest.raises(ConfigError, match=match):
             st.load_study(_write(tmp_path, bad, "bad.toml"))
@@ -207,3 +210,22 @@ def test_ray_runs_the_same_cells(tmp_path: Path) -> None:
     assert r.returncode == 0, r.stdout + r.stderr
     assert (out / "cells" / "ddqn__s0" / "complete.json").is_file()
     assert (st.find_run(out / "cells" / "ddqn__s0") / "eval" / "residential" / "summary.json").is_file()
+
+
+def test_epm_testing_env_stages(tmp_path: Path) -> None:
+    text = TINY.replace("epm = false", "epm = true\nepm_test_episodes = 3").replace(
+        'eval_scenarios = ["residential"]', 'eval_scenarios = ["residential", "coastal"]'
+    )
+    s = st.load_study(_write(tmp_path, text))
+    cell = [c for c in st.cells(s) if c.variant.method == "iddqn"][0]
+    assert st.stage_names(s, cell)[-3:] == ["epm-train", "epm-collect-coastal", "epm-evaluate"]
+    cdir = tmp_path / "out" / "cells" / cell.id
+    run = cdir / "run" / "residential__iddqn__0__x"
+    (run / "epm" / "test_coastal").mkdir(parents=True)  # left by a collection that was killed
+    runner = st.Runner(s, tmp_path / "out", log=lambda line: None)
+    argv = runner._commands(cell, "epm-collect-coastal", cdir)[0]
+    assert argv[3:] == ["collect", str(run), "--scenario", "coastal", "--episodes", "3", "--out",
+                        str(run / "epm" / "test_coastal"), "--no-progress"]  # fmt: skip
+    assert not (run / "epm" / "test_coastal").exists()
+    argv = runner._commands(cell, "epm-evaluate", cdir)[0]
+    assert argv[argv.index("--test-store") + 1] == str(run / "epm" / "test_coastal")
