@@ -49,8 +49,9 @@ def table_iii(runs: list[Run], scenarios: tuple[str, ...] = ("residential", "coa
 def human_budget(runs: list[Run]) -> list[dict[str, Any]]:
     """Per variant, means over seeds: env steps, human-driven steps and their fraction, interventions, takeovers.
 
-    ``takeovers`` and ``expert_steps`` are summed from ``metrics/iterations.csv`` (HG-DAgger) or, when present,
-    from a ``takeovers`` column of ``metrics/episodes.csv``; NaN when a run has neither.
+    ``takeovers`` and ``expert_steps`` are summed from ``metrics/iterations.csv`` (HG-DAgger); otherwise
+    ``takeovers`` is the last value of the running count in ``metrics/episodes.csv`` (for the schedule, the
+    intervention windows opened); NaN when a run has neither.
     """
     rows = []
     for v in variants(runs):
@@ -67,8 +68,10 @@ def human_budget(runs: list[Run]) -> list[dict[str, Any]]:
             per["human_fraction"].append(human / steps if steps > 0 else math.nan)
             per["interventions"].append(float(np.max(e["interventions_used"])) if "interventions_used" in e
                                         else math.nan)  # fmt: skip
-            src = it if "takeovers" in it else e
-            per["takeovers"].append(float(np.sum(src["takeovers"])) if "takeovers" in src else math.nan)
+            if "takeovers" in it:  # per iteration
+                per["takeovers"].append(float(np.sum(it["takeovers"])))
+            else:  # episodes.csv keeps the run's running count: its last value
+                per["takeovers"].append(float(e["takeovers"][-1]) if len(e.get("takeovers", [])) else math.nan)
             per["expert_steps"].append(float(np.sum(it["expert_steps"])) if "expert_steps" in it else math.nan)
         if not per["env_steps"]:
             continue

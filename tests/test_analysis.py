@@ -119,6 +119,19 @@ def test_human_budget_and_epm_tables(study: Path) -> None:
     }  # fmt: skip
 
 
+def test_takeovers_of_episodes_csv_are_a_running_count(tmp_path: Path) -> None:
+    root = make_study(tmp_path / "s")
+    for seed, last in ((0, 3), (1, 5)):
+        path = next((root / "cells" / f"iddqn-1.0__s{seed}" / "run").iterdir()) / "metrics" / "episodes.csv"
+        lines = path.read_text().splitlines()
+        counts = [min(k, last) for k in range(len(lines) - 1)]  # 0, 1, 2, ... up to `last`: cumulative
+        rows = [f"{x},{c}" for x, c in zip(lines[1:], counts, strict=True)]
+        path.write_text("\n".join([lines[0] + ",takeovers", *rows]) + "\n")
+    hb = {r["variant"]: r for r in tables.human_budget(runs.load_runs(root))}
+    assert hb["iddqn-1.0"]["takeovers"] == pytest.approx(4.0)  # mean of 3 and 5, not of the sums
+    assert math.isnan(hb["ddqn"]["takeovers"])
+
+
 def test_learning_curve_known_numbers(study: Path) -> None:
     rs = runs.load_runs(study)
     grid = curves.common_grid(rs, points=10)
