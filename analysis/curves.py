@@ -1,7 +1,8 @@
 """Learning curves: episodic return against env steps, per seed on a common grid, then mean and bootstrap band.
 
 Per seed, the value at grid point g is the mean return of the last ``smooth`` training episodes that ended at or
-before env step g (NaN before the first episode ended), so curves of seeds whose episodes end at different steps
+before env step g (NaN before the first episode ended and after the last: a run of 4k steps is not drawn as a
+flat line out to the 20k of the others), so curves of seeds whose episodes end at different steps
 share one x axis. Across seeds: the mean and the 95 % percentile bootstrap band over seeds
 (:func:`analysis.stats.bootstrap_band`).
 """
@@ -42,7 +43,8 @@ class Curve:
 
 
 def curve_on_grid(env_step: np.ndarray, returns: np.ndarray, grid: np.ndarray, smooth: int = SMOOTH) -> np.ndarray:
-    """Mean return of the last ``smooth`` episodes ended at or before each grid step (NaN before the first)."""
+    """Mean return of the last ``smooth`` episodes ended at or before each grid step (NaN before the first episode
+    ended and after the last one)."""
     order = np.argsort(env_step, kind="stable")
     steps, rets = np.asarray(env_step, dtype=float)[order], np.asarray(returns, dtype=float)[order]
     csum = np.concatenate([[0.0], np.cumsum(rets)])
@@ -50,7 +52,7 @@ def curve_on_grid(env_step: np.ndarray, returns: np.ndarray, grid: np.ndarray, s
     start = np.maximum(0, k - smooth)
     with np.errstate(invalid="ignore", divide="ignore"):
         out = (csum[k] - csum[start]) / (k - start)
-    return np.where(k > 0, out, np.nan)
+    return np.where((k > 0) & (grid <= steps[-1] if len(steps) else False), out, np.nan)
 
 
 def common_grid(runs: list[Run], points: int = POINTS) -> np.ndarray:

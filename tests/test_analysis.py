@@ -64,8 +64,10 @@ def test_bootstrap_band() -> None:
 
 
 def test_curve_on_grid_by_hand() -> None:
-    got = curves.curve_on_grid(np.array([30.0, 10.0, 20.0]), np.array([3.0, 1.0, 2.0]), np.array([5, 10, 25, 30]), 2)
-    assert np.isnan(got[0]) and got[1:] == pytest.approx([1.0, 1.5, 2.5])
+    grid = np.array([5, 10, 25, 30, 31])
+    got = curves.curve_on_grid(np.array([30.0, 10.0, 20.0]), np.array([3.0, 1.0, 2.0]), grid, 2)
+    assert np.isnan(got[0]) and got[1:4] == pytest.approx([1.0, 1.5, 2.5])
+    assert np.isnan(got[4])  # after the last episode the run has no data: not a flat line
 
 
 @pytest.fixture()
