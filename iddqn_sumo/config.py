@@ -399,17 +399,18 @@ def from_dict(cls: type[T], data: dict[str, Any], where: str = "") -> T:
         raise ConfigError(f"{where + ': ' if where else ''}{e}") from None
 
 
-def merge(cfg: T, overrides: dict[str, Any]) -> T:
-    """``cfg`` with nested ``overrides`` applied (same validation as :func:`from_dict`)."""
-    base = to_dict(cfg)
+def deep_update(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
+    """A copy of nested dict ``a`` with ``b`` applied: tables merge key by key, other values replace."""
+    out = dict(a)
+    for k, v in b.items():
+        out[k] = deep_update(a[k], v) if isinstance(v, dict) and isinstance(a.get(k), dict) else v
+    return out
 
-    def deep(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
-        out = dict(a)
-        for k, v in b.items():
-            out[k] = deep(a[k], v) if isinstance(v, dict) and isinstance(a.get(k), dict) else v
-        return out
 
-    return from_dict(type(cfg), deep(base, overrides))
+def merge(cfg: T, overrides: dict[str, Any], where: str = "") -> T:
+    """``cfg`` with nested ``overrides`` applied (same validation as :func:`from_dict`; ``where`` names the
+    overrides in errors)."""
+    return from_dict(type(cfg), deep_update(to_dict(cfg), overrides), where)
 
 
 def _current_umask() -> int:

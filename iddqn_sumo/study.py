@@ -40,7 +40,7 @@ from pathlib import Path
 from typing import Any
 
 from .cli import run_cli
-from .config import _check, atomic_write_text, from_dict, merge, read_toml, save_toml
+from .config import _check, atomic_write_text, deep_update, from_dict, merge, read_toml, save_toml
 from .errors import ConfigError, IddqnSumoError
 
 CELL_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]*$")
@@ -182,19 +182,12 @@ def cells(study: StudyConfig) -> list[Cell]:
     return [Cell(v, s, v.steps or study.steps) for v in study.variants for s in (v.seeds or study.seeds)]
 
 
-def _deep(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
-    out = dict(a)
-    for k, v in b.items():
-        out[k] = _deep(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out
-
-
 def train_config(study: StudyConfig, cell: Cell) -> Any:
     """The cell's TrainConfig: the study's preset, then the study's and the variant's overrides, method, seed."""
     from .train import TrainConfig
 
-    over = _deep(study.config, cell.variant.config)
-    over = _deep(over, {"scenario": study.train_scenario, "method": cell.variant.method, "seed": cell.seed,
+    over = deep_update(study.config, cell.variant.config)
+    over = deep_update(over, {"scenario": study.train_scenario, "method": cell.variant.method, "seed": cell.seed,
                         "total_steps": cell.steps})  # fmt: skip
     lam = cell.variant.lambda_h
     if lam:  # the same schedule train's --lambda-h gives, so train.toml is the whole config
@@ -203,7 +196,7 @@ def train_config(study: StudyConfig, cell: Cell) -> Any:
             schedule = {"schedule": lam} if named else {"schedule": "constant", "value": float(lam)}
         except ValueError:
             raise ConfigError(f"cell {cell.id}: lambda_h {lam!r} is not 'decay', 'adaptive' or a number") from None
-        over = _deep(over, {"lambda_h": schedule})
+        over = deep_update(over, {"lambda_h": schedule})
     try:
         return merge(TrainConfig.preset(study.preset), over)
     except ConfigError as e:
@@ -245,10 +238,9 @@ def epm_test_scenarios(study: StudyConfig) -> list[str]:
 
 def epm_config(study: StudyConfig) -> Any:
     """The EPMConfig of the study's EPM stages: the EPM's ``fast`` preset with ``study.epm_config`` over it."""
-    from .config import to_dict
     from .epm.config import EPMConfig
 
-    return from_dict(EPMConfig, _deep(to_dict(EPMConfig.fast()), study.epm_config), "study.epm_config")
+    return merge(EPMConfig.fast(), study.epm_config, "study.epm_config")
 
 
 def epm_available() -> bool:
