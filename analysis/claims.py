@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from .runs import Run, episodes, eval_episodes, of_variant, trained
-from .stats import CONFIDENCE, N_RESAMPLES, _percentile_interval
+from .stats import CONFIDENCE, N_RESAMPLES, percentile_interval
 
 PAPER_TABLE_III: dict[str, tuple[tuple[float, float], tuple[float, float]]] = {
     "iddqn-decay": ((858.90, 130.31), (235.46, 3.39)),
@@ -124,7 +124,7 @@ def difference_ci(
     rng = np.random.default_rng(seed)
     diff = float(np.concatenate(better).mean() - np.concatenate(worse).mean())
     boot = hierarchical_mean(better, rng, n_resamples) - hierarchical_mean(worse, rng, n_resamples)
-    lo, hi = _percentile_interval(boot, confidence)
+    lo, hi = percentile_interval(boot, confidence)
     return diff, lo, hi
 
 

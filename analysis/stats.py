@@ -34,7 +34,8 @@ def mean_std(x: np.ndarray) -> tuple[float, float]:
     return float(np.mean(x)), float(np.std(x))
 
 
-def _percentile_interval(samples: np.ndarray, confidence: float) -> tuple[float, float]:
+def percentile_interval(samples: np.ndarray, confidence: float) -> tuple[float, float]:
+    """The central ``confidence`` interval of bootstrap ``samples`` (their percentiles)."""
     alpha = (1.0 - confidence) / 2.0
     lo, hi = np.quantile(samples, [alpha, 1.0 - alpha])
     return float(lo), float(hi)
@@ -53,7 +54,7 @@ def bootstrap_ci(
         return float("nan"), float("nan")
     rng = np.random.default_rng(seed)
     idx = rng.integers(0, len(x), size=(n_resamples, len(x)))
-    return _percentile_interval(np.asarray(statistic(x[idx], axis=1)), confidence)
+    return percentile_interval(np.asarray(statistic(x[idx], axis=1)), confidence)
 
 
 def stratified_bootstrap_ci(
@@ -66,7 +67,7 @@ def stratified_bootstrap_ci(
         return float("nan"), float("nan")
     rng = np.random.default_rng(seed)
     parts = [s[rng.integers(0, len(s), size=(n_resamples, len(s)))] for s in strata]
-    return _percentile_interval(np.asarray(statistic(np.concatenate(parts, axis=1), axis=1)), confidence)
+    return percentile_interval(np.asarray(statistic(np.concatenate(parts, axis=1), axis=1)), confidence)
 
 
 def bootstrap_band(
