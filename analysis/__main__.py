@@ -3,6 +3,9 @@
 ``python -m analysis curves RUN [RUN ...] --out fig.png``: learning curves of single run folders (no study needed).
 
 ``python -m analysis power PILOT_OUT [--episodes 50]``: seeds per method each claim needs, from a pilot's variances.
+
+``python -m analysis prereg PILOT_OUT --study STUDY.toml --max-seeds N --out PREREG.md``: the main study's
+pre-registration (claims, test, seed count by the pilot's power table, the analysis code's commit).
 """
 
 from __future__ import annotations
@@ -41,7 +44,40 @@ def make_parser() -> argparse.ArgumentParser:
     w.add_argument("--power", type=float, default=0.8, help="target power (default 0.8)")
     w.add_argument("--out", type=Path, default=Path("power.csv"), help="CSV to write (default power.csv)")
     w.add_argument("--debug", action="store_true", help="show tracebacks")
+    q = sub.add_parser("prereg", help="write the main study's pre-registration from a pilot's power table")
+    q.add_argument("pilot", type=Path, help="the pilot's --out folder or its committed export")
+    q.add_argument("--study", type=Path, required=True, help="the main study's TOML (its seeds must match the rule)")
+    q.add_argument("--max-seeds", type=int, required=True, help="most seeds per method the machines can run")
+    q.add_argument("--out", type=Path, required=True, help="Markdown to write (never overwritten)")
+    q.add_argument("--debug", action="store_true", help="show tracebacks")
     return p
+
+
+def prereg_command(args: argparse.Namespace) -> int:
+    import datetime
+
+    from iddqn_sumo.config import atomic_write_bytes
+    from iddqn_sumo.study_config import load_study
+
+    from .power import power_table
+    from .prereg import choose_seeds, git_state, render
+    from .runs import load_runs
+
+    if args.out.exists():
+        raise ValueError(f"{args.out} exists: a pre-registration is never overwritten; append a dated amendment")
+    study = load_study(args.study)
+    rows = power_table(load_runs(args.pilot), study.eval_episodes)
+    choice = choose_seeds(rows, args.max_seeds)
+    if len(study.seeds) != choice.seeds:
+        raise ValueError(f"{args.study} has {len(study.seeds)} seeds and the rule chooses {choice.seeds}: set its "
+                         f"seeds to {choice.seeds} values and commit it")  # fmt: skip
+    commit = git_state(Path(__file__).resolve().parents[1], [Path(__file__).resolve().parent, args.study.resolve()])
+    date = datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC")
+    text = render(study, args.study, rows, choice, pilot=args.pilot, commit=commit, date=date, max_seeds=args.max_seeds)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_bytes(args.out, text.encode())
+    print(f"pre-registration: {args.out} ({choice.seeds} seeds per method; commit it before the first cell runs)")
+    return 0
 
 
 def power_command(args: argparse.Namespace) -> int:
@@ -91,6 +127,8 @@ def main_command(args: argparse.Namespace) -> int:
         return curves_command(args)
     if args.command == "power":
         return power_command(args)
+    if args.command == "prereg":
+        return prereg_command(args)
     if args.command == "generalisation":
         from .generalisation import run
 

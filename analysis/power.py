@@ -63,7 +63,10 @@ def power(delta: float, sigma: float, k: int, alpha: float = ALPHA) -> float:
     df = 2 * k - 2
     ncp = abs(delta) / math.sqrt(2.0 * sigma**2 / k)
     t = sps.t.ppf(1.0 - alpha / 2.0, df)
-    return float(sps.nct.sf(t, df, ncp) + sps.nct.cdf(-t, df, ncp))
+    p = float(sps.nct.sf(t, df, ncp) + sps.nct.cdf(-t, df, ncp))
+    if not math.isfinite(p):  # scipy's noncentral t gives NaN at some large ncp: the normal limit is exact there
+        p = float(sps.norm.sf(t - ncp) + sps.norm.cdf(-t - ncp))
+    return p
 
 
 def seeds_needed(delta: float, sigma: float, alpha: float = ALPHA, target: float = POWER) -> int | None:

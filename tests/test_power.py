@@ -23,6 +23,11 @@ def test_textbook_sample_sizes() -> None:
     assert power.seeds_needed(0.0, 1.0) is None and power.seeds_needed(0.01, 1.0) is None  # beyond MAX_SEEDS
 
 
+def test_power_of_a_huge_effect_is_one_not_nan() -> None:
+    # scipy's nct returned NaN here (ncp 38.7, df 18): power must be 1, and seeds_needed must not skip past it
+    assert power.power(38.7 * (2 * 300 / 10) ** 0.5, 300**0.5, 10) == pytest.approx(1.0)
+
+
 def test_variance_components_recover_a_simulated_pilot() -> None:
     rng = np.random.default_rng(0)
     sigma_b, sigma_w = 30.0, 100.0
