@@ -66,6 +66,20 @@ def test_repository_studies_load() -> None:
     assert len(smoke.seeds) >= 2
 
 
+def test_pilot_and_main_studies_are_what_their_design_says() -> None:
+    pilot = st.load_study(ROOT / "studies" / "pilot.toml")  # docs/results/pilot/README.md
+    assert {v.method for v in pilot.variants} == {"iddqn", "ddqn"} and len(pilot.seeds) >= 4
+    assert pilot.steps == 100_000 and pilot.eval_episodes >= 50 and "coastal" in pilot.eval_scenarios
+    main = st.load_study(ROOT / "studies" / "main.toml")  # issue 21 item 5
+    methods = {v.method for v in main.variants}
+    assert methods == {"iddqn", "ddqn", "dqfd", "bc", "hg-dagger", "pvp", "rlif"}
+    assert not set(pilot.seeds) & set(main.seeds)  # pilot runs never enter the main analysis
+    assert main.steps == 100_000 and main.eval_episodes >= 50 and len(main.seeds) >= 5
+    assert {"residential", "coastal"} <= set(main.eval_scenarios)
+    abl = [c for c in st.cells(main) if c.variant.name.startswith("abl-")]
+    assert abl and all(len(c.variant.seeds) >= 3 for c in abl)
+
+
 def test_stages() -> None:
     s = st.load_study(ROOT / "studies" / "paper.toml")
     by = {c.id: c for c in st.cells(s)}
