@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import copy
 import io
+import zipfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,6 +17,7 @@ from iddqn_sumo.errors import ConfigError
 from iddqn_sumo.losses import clipped_double_q_target, iddqn_loss
 from iddqn_sumo.networks import DuelingQNetwork, NetworkConfig, TwinDuelingQ
 from iddqn_sumo.replay import Batch
+from iddqn_sumo.rundir import load_checkpoint
 
 SHAPE = (12, 16, 32)
 SMALL = NetworkConfig(channels=(4, 8, 8), dense=32, stream=16)
@@ -220,3 +223,31 @@ def test_device_setting() -> None:
     if not torch.cuda.is_available():
         with pytest.raises(ConfigError, match="no CUDA device here"):
             resolve_device("cuda")
+
+
+def _as_if_saved_on_cuda(path: Path) -> None:
+    """Rewrite a ``torch.save`` file so that every storage says it was saved on cuda:0, as a GPU run's checkpoint."""
+    with zipfile.ZipFile(path) as z:
+        items = [(info, z.read(info)) for info in z.infolist()]
+    with zipfile.ZipFile(path, "w") as z:
+        for info, data in items:
+            if info.filename.endswith("data.pkl"):
+                assert b"X\x03\x00\x00\x00cpu" in data  # torch.save's pickle protocol 2: BINUNICODE, length, text
+                data = data.replace(b"X\x03\x00\x00\x00cpu", b"X\x06\x00\x00\x00cuda:0")
+            z.writestr(info, data)
+
+
+def test_a_checkpoint_saved_on_cuda_loads_on_this_cpu(tmp_path: Path) -> None:
+    agent = IDDQNAgent(SHAPE, 6, 5, IDDQNConfig(network=SMALL))
+    agent.update(_batch(), 0.5)
+    path = tmp_path / "step_00000001.pt"
+    torch.save(agent.state_dict(), path)
+    _as_if_saved_on_cuda(path)
+    if not torch.cuda.is_available():  # the file really says CUDA: a plain load fails here
+        with pytest.raises(RuntimeError, match="CUDA"):
+            torch.load(path, weights_only=True)
+    other = IDDQNAgent(SHAPE, 6, 5, IDDQNConfig(network=SMALL), device="cpu")
+    other.load_state_dict(load_checkpoint(path))
+    b = _tensors(_batch(seed=3))
+    with torch.no_grad():
+        torch.testing.assert_close(other.online(b["image"], b["sensors"]), agent.online(b["image"], b["sensors"]))
