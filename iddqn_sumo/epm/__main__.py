@@ -142,8 +142,25 @@ def _timed(fn: Any, *a: Any, **k: Any) -> tuple[Any, float]:
     return out, time.perf_counter() - t0
 
 
+def route_geometry(tcfg: Any, ego_row: int) -> Any:
+    """The raster geometry and r_pos parameters of a run (the route reward's unfitted part)."""
+    from .route_reward import RouteReward
+
+    obs, rew = tcfg.env.obs, tcfg.env.reward
+    return RouteReward(float(ego_row), obs.width_px / 2.0, obs.m_per_px, rew.delta, rew.beta)
+
+
+def selection_split(tr: Transitions, val_episodes: np.ndarray, cfg: EPMConfig) -> np.ndarray:
+    """The predictor's selection split of the training episodes (``train_predictive``'s, reproduced)."""
+    from .data import split_indices
+
+    train_idx = np.nonzero(~np.isin(tr.episode, val_episodes))[0]
+    pc = cfg.predictive
+    return split_indices(tr, train_idx, pc.select_fraction, cfg.seed)[1] if pc.select_fraction else train_idx
+
+
 def train(args: argparse.Namespace) -> int:
-    from .fit import train_classifier, train_predictive, train_structured
+    from .fit import fit_route_for, train_classifier, train_predictive, train_structured
 
     cfg = _epm_config(args)
     dev = resolve_device(cfg.device)
@@ -162,6 +179,9 @@ def train(args: argparse.Namespace) -> int:
         "image_shape": [tr.s_ids.shape[1] * 3, *tr.frames.shape[-2:]], "ego_row": row,
         "seconds": {"predictive": t_pred, "classifier": t_clf}, "device": str(dev),
     }  # fmt: skip
+    sel = selection_split(tr, np.unique(tr.episode[val_idx]), cfg)
+    state["route_reward"] = fit_route_for(pred, tr, sel, route_geometry(tcfg, row), cfg.predictive.route_thresholds,
+                                          dev)  # fmt: skip
     if cfg.structured.enabled and tr.has_state is not None:
         s_idx = train_idx[tr.has_state[train_idx]]
         (spred, sclf), t_s = _timed(train_structured, tr, s_idx, cfg.structured, cfg.classifier, n_actions,
@@ -297,11 +317,11 @@ def _algorithm2_summary(alg2: dict[str, Any], horizon: int, step_s: float) -> di
     }  # fmt: skip
 
 
-def _tables(args: argparse.Namespace, pred: Any, clf: Any, cfg: EPMConfig, state: dict[str, Any]
+def _tables(args: argparse.Namespace, pred: Any, clf: Any, cfg: EPMConfig, state: dict[str, Any], tr: Transitions
             ) -> tuple[dict[str, Any], dict[str, Any]]:  # fmt: skip
-    """The EPM table's columns (image and structured models): the training stores' held-out episodes, then every
-    testing-env store (each labelled with the scenario its ``collect.json`` records)."""
-    tr = load_transitions([Path(s) for s in state["stores"]], cfg.max_transitions)
+    """The EPM table's columns (image and structured models): the training stores' held-out episodes (of ``tr``,
+    their transitions), then every testing-env store (each labelled with the scenario its ``collect.json``
+    records)."""
     val_idx = np.nonzero(np.isin(tr.episode, state["val_episodes"].numpy()))[0]
     table: dict[str, Any] = {}
     structured: dict[str, Any] = {}
@@ -312,6 +332,41 @@ def _tables(args: argparse.Namespace, pred: Any, clf: Any, cfg: EPMConfig, state
         _columns(pred, clf, cfg, state, te, np.arange(len(te)), name, table, structured)
         table[name]["scenario"] = _store_scenario(test) or "not recorded"
     return table, structured
+
+
+def route_reward_of(cfg: EPMConfig, state: dict[str, Any], tcfg: Any, pred: Any, tr: Transitions
+                    ) -> dict[str, Any] | None:  # fmt: skip
+    """The route reward stored with the models, or (``reward_from = "route"`` and a models file from before it)
+    fitted now on the selection split of the training env ``tr``, as ``train`` would have; None for ``head``
+    without a stored one."""
+    from .fit import fit_route_for
+
+    if "route_reward" in state:
+        return {**state["route_reward"], "fitted_by": "train"}
+    if cfg.predictive.reward_from != "route":
+        return None
+    sel = selection_split(tr, state["val_episodes"].numpy(), cfg)
+    geometry = route_geometry(tcfg, int(state["ego_row"]))
+    fit = fit_route_for(pred, tr, sel, geometry, cfg.predictive.route_thresholds, state["torch_device"])
+    print(f"the models file has no route reward (trained before reward_from): fitted now on the training env's "
+          f"selection split ({fit['fit_transitions']} non-crash transitions): threshold {fit['threshold']:.0f}, "
+          f"offset {fit['offset']:+.4f}")  # fmt: skip
+    return {**fit, "fitted_by": "evaluate"}
+
+
+def _reward_source(args: argparse.Namespace, cfg: EPMConfig, state: dict[str, Any], tcfg: Any, pred: Any,
+                   tr: Transitions) -> tuple[EPMConfig, Any, dict[str, Any] | None]:  # fmt: skip
+    """The config with ``--reward-from`` applied, the predictor every consumer uses and the route reward's dict."""
+    from .models import with_reward_from
+    from .route_reward import RouteReward
+
+    if args.reward_from is not None:
+        d = to_dict(cfg)
+        d["predictive"]["reward_from"] = args.reward_from
+        cfg = from_dict(EPMConfig, d)
+    route = route_reward_of(cfg, state, tcfg, pred, tr)
+    rr = RouteReward.from_dict(route) if route is not None else None
+    return cfg, with_reward_from(pred, cfg.predictive.reward_from, rr), route
 
 
 def evaluate(args: argparse.Namespace) -> int:
@@ -325,12 +380,15 @@ def evaluate(args: argparse.Namespace) -> int:
     tcfg = _train_config(run)
     paths = RunDir(run)
     pred, clf, cfg, state = load_models(paths.epm / MODELS)
+    tr = load_transitions([Path(s) for s in state["stores"]], cfg.max_transitions)
+    cfg, pred, route = _reward_source(args, cfg, state, tcfg, pred, tr)
     dev = state["torch_device"]
     ckpt = load_checkpoint(paths.latest)
     q = DuelingQNetwork(tcfg.env.obs.shape, 6, tcfg.env.ego.n_actions, tcfg.learner.network)
     q.load_state_dict(ckpt["agent"]["q1"])
     q.to(dev).eval()
-    table, structured = _tables(args, pred, clf, cfg, state)
+    table, structured = _tables(args, pred, clf, cfg, state, tr)
+    del tr
     own = load_transitions([paths.store], cfg.max_transitions)
     judge = _judge(cfg, state, own, paths.store)
     light, thr, step_s = tcfg.env.light, cfg.classifier.threshold, tcfg.env.sim.step_length_s
@@ -346,7 +404,7 @@ def evaluate(args: argparse.Namespace) -> int:
         "seconds": state.get("seconds", {}), "device": str(dev), "train_transitions": state.get("train_transitions"),
         "classifier_target": cfg.classifier.target if cfg.classifier.target == "crash"
         else f"crash within {cfg.classifier.target_k} steps", "predictor": cfg.predictive.kind,
-        "verdict_model": cfg.verdict_model,
+        "verdict_model": cfg.verdict_model, "reward_from": cfg.predictive.reward_from, "route_reward": route,
     }  # fmt: skip
     if cfg.long_horizon and n:
         summary["algorithm2_long"] = _algorithm2_summary(alg2_at(cfg.long_horizon), cfg.long_horizon, step_s)
@@ -395,6 +453,8 @@ def make_parser() -> argparse.ArgumentParser:
     e = sub.add_parser("evaluate", help="EPM table, Algorithm 2, truth comparison and gallery")
     e.add_argument("run", type=Path, help="run folder with epm/models.pt")
     e.add_argument("--test-store", type=Path, action="append", default=None, help="store of the testing env")
+    e.add_argument("--reward-from", choices=("head", "route"), default=None, help="predicted rewards from the "
+                   "reward head or the route on the predicted frame (default: the models file's config)")  # fmt: skip
     for s in (c, t, e):
         s.add_argument("--threads", type=int, default=None, help="torch threads (default: torch's own choice)")
         s.add_argument("--no-progress", action="store_true", help="no progress bars")

@@ -74,8 +74,21 @@ class PredictiveConfig:
     """Share of the training groups held out to pick the best epoch (lowest validation loss) (1)."""
     batches_per_epoch: int = 0
     """Batches per epoch, drawn at random without replacement (0 = every training transition once) (1)."""
+    reward_from: str = "head"
+    """Where the predicted per-step reward comes from: ``head`` (the learned reward head, the paper's) or ``route``
+    (the env's r_pos, ``reward.positional_reward``, of the distance from the ego's pixel to the nearest route pixel
+    of the *predicted* frame, plus one offset for the rest of the reward; ``route_reward.py``). Used by every
+    consumer of predicted rewards: Algorithm 2's rollouts, the truth comparison and the report's scores."""
+    route_thresholds: tuple[int, ...] = (128, 132, 140, 160, 200, 240)
+    """Candidate values of the route channel above which a predicted pixel counts as route (markings are 128, the
+    route 255); ``train`` keeps the one with the lowest reward MAE on the selection split, with the offset that
+    makes its mean error there 0 (pixel value, 0-254)."""
 
     def __post_init__(self) -> None:
+        _check(self.reward_from in ("head", "route"), f"predictive.reward_from {self.reward_from!r}: choose head or "
+               "route")  # fmt: skip
+        _check(len(self.route_thresholds) >= 1 and all(0 <= t <= 254 for t in self.route_thresholds),
+               "predictive.route_thresholds: give one or more pixel values in [0, 254]")  # fmt: skip
         _check(self.lr > 0 and self.batch_size >= 1 and self.epochs >= 1, "predictive: need lr > 0, batch, epochs >= 1")
         _check(self.kind in ("paper", "warp"), f"predictive.kind {self.kind!r}: choose paper or warp")
         _check(self.batches_per_epoch >= 0, "predictive.batches_per_epoch must be >= 0")

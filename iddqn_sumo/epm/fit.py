@@ -24,7 +24,16 @@ from torch import Tensor, nn
 from .config import ClassifierConfig, PredictiveConfig, StructuredConfig
 from .data import Transitions, crash_within, split_indices
 from .metrics import balanced_subset, binary_metrics
-from .models import CrashClassifier, augment, make_classifier, make_predictor, pixel_noise, ssim_loss
+from .models import (
+    CrashClassifier,
+    RouteRewardPredictor,
+    augment,
+    make_classifier,
+    make_predictor,
+    pixel_noise,
+    ssim_loss,  # fmt: skip
+)
+from .route_reward import RouteReward, fit_route_reward
 from .structured import StructuredClassifier, StructuredPredictor
 
 CPU = torch.device("cpu")
@@ -259,22 +268,48 @@ def batch_tensors_state(tr: Transitions, idx: np.ndarray, dev: torch.device = CP
 def predictive_errors(model: nn.Module, tr: Transitions, idx: np.ndarray, window: int, dev: torch.device = CPU
                       ) -> dict[str, np.ndarray]:  # fmt: skip
     """Per transition: SSIM loss, frame MAE, reward error (predicted - true) and its absolute value, and the copy
-    baseline's frame MAE and SSIM loss."""
-    keys = ("ssim_loss", "frame_mae", "reward_ae", "reward_err", "copy_mae", "copy_ssim")
+    baseline's frame MAE and SSIM loss. For a :class:`~.models.RouteRewardPredictor` the reward is the route
+    reward and the head's error is given beside it (``head_reward_err``)."""
+    keys = ("ssim_loss", "frame_mae", "reward_err", "head_reward_err", "copy_mae", "copy_ssim")
     out: dict[str, list[np.ndarray]] = {k: [] for k in keys}
+    route = isinstance(model, RouteRewardPredictor)
     model.eval()
     for i in range(0, len(idx), 256):
         b = batch_tensors(tr, idx[i : i + 256], dev)
-        frame, reward, _ = model(b["s"], b["sensors"], b["action"])
+        frame, reward, _ = (model.inner if route else model)(b["s"], b["sensors"], b["action"])
         cur = b["s"][:, -3:]
         out["ssim_loss"].append(ssim_loss(frame, b["frame"], window, per_sample=True).cpu().numpy())
         out["frame_mae"].append((frame - b["frame"]).abs().mean(dim=(1, 2, 3)).cpu().numpy())
-        out["reward_err"].append((reward - b["reward"]).cpu().numpy())
+        out["head_reward_err"].append((reward - b["reward"]).cpu().numpy())
+        r = model.route_reward(frame) if route else reward  # type: ignore[operator]
+        out["reward_err"].append((r - b["reward"]).cpu().numpy())
         out["copy_mae"].append((cur - b["frame"]).abs().mean(dim=(1, 2, 3)).cpu().numpy())
         out["copy_ssim"].append(ssim_loss(cur, b["frame"], window, per_sample=True).cpu().numpy())
-    res = {k: np.concatenate(v) if v else np.zeros(0, np.float32) for k, v in out.items() if k != "reward_ae"}
+    res = {k: np.concatenate(v) if v else np.zeros(0, np.float32) for k, v in out.items()}
     res["reward_ae"] = np.abs(res["reward_err"])
     return res
+
+
+@torch.no_grad()
+def predicted_route_channel(model: nn.Module, tr: Transitions, idx: np.ndarray, dev: torch.device = CPU
+                            ) -> np.ndarray:  # fmt: skip
+    """(B, H, W) uint8 channel 1 (markings and route) of the model's predicted next frames of ``idx``."""
+    model.eval()
+    out = []
+    for i in range(0, len(idx), 256):
+        b = batch_tensors(tr, idx[i : i + 256], dev)
+        frame = model(b["s"], b["sensors"], b["action"])[0][:, 1]
+        out.append((frame * 255.0).round().clamp(0, 255).to(torch.uint8).cpu().numpy())
+    return np.concatenate(out) if out else np.zeros((0, *tr.frames.shape[-2:]), np.uint8)
+
+
+def fit_route_for(model: nn.Module, tr: Transitions, idx: np.ndarray, geometry: RouteReward,
+                  thresholds: tuple[int, ...], dev: torch.device = CPU) -> dict[str, Any]:  # fmt: skip
+    """The route reward's threshold and offset fitted on the model's predicted frames of ``idx`` (the selection
+    split of the training env; :func:`~.route_reward.fit_route_reward`), as the dict stored with the models."""
+    rr, table = fit_route_reward(predicted_route_channel(model, tr, idx, dev), tr.reward[idx], tr.crashed[idx],
+                                 geometry, thresholds)  # fmt: skip
+    return {**rr.to_dict(), "fit_mae": table, "fit_transitions": int((~tr.crashed[idx]).sum())}
 
 
 @torch.no_grad()

@@ -23,6 +23,7 @@ from torch import Tensor, nn
 from ..networks import SENSOR_SCALE
 from .config import AugmentConfig
 from .metrics import binary_metrics
+from .route_reward import RouteReward, route_rewards
 
 __all__ = ["binary_metrics"]  # re-exported: older callers import it from here
 
@@ -274,3 +275,35 @@ def make_predictor(cfg: Any, image_shape: tuple[int, int, int], n_actions: int, 
 def make_classifier(cfg: Any, image_shape: tuple[int, int, int], ego_row: int) -> CrashClassifier:
     """The crash classifier of a :class:`~.config.ClassifierConfig`."""
     return CrashClassifier(image_shape, cfg.channels, cfg.dropout, cfg.input_noise, cfg.crop, ego_row, cfg.scale)
+
+
+class RouteRewardPredictor(nn.Module):
+    """A predictive model whose reward is read off its own predicted frame (``reward_from = "route"``):
+    :func:`~.route_reward.route_rewards` of the frame rounded to uint8 (as a rollout stacks it) instead of the
+    reward head. Frame and sensors are the inner model's; ``inner`` still gives the head's reward."""
+
+    def __init__(self, inner: nn.Module, route: RouteReward) -> None:
+        super().__init__()
+        self.inner, self.route = inner, route
+
+    @property
+    def sensor_scale(self) -> Tensor:
+        return self.inner.sensor_scale
+
+    def route_reward(self, frame: Tensor) -> Tensor:
+        """(B,) the route reward of predicted frames (B, 3, H, W) in [0, 1]."""
+        ch = (frame[:, 1] * 255.0).round().clamp(0, 255).to(torch.uint8).cpu().numpy()
+        return torch.from_numpy(route_rewards(ch, self.route)).to(frame)
+
+    def forward(self, stack: Tensor, sensors: Tensor, action: Tensor) -> tuple[Tensor, Tensor, Tensor]:
+        frame, _, next_sensors = self.inner(stack, sensors, action)
+        return frame, self.route_reward(frame), next_sensors
+
+
+def with_reward_from(pred: nn.Module, reward_from: str, route: RouteReward | None) -> nn.Module:
+    """The predictor whose rewards every consumer uses: the model itself (``head``) or its route-reward wrapper."""
+    if reward_from == "head":
+        return pred
+    if route is None:
+        raise ValueError("reward_from = 'route' needs a fitted RouteReward")
+    return RouteRewardPredictor(pred, route).eval()

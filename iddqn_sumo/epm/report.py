@@ -104,6 +104,9 @@ DETAIL_ROWS = (
     ("O", "reward bias, non-crash steps", "reward_bias_no_crash", False),
     ("O", "bias of sum_r over N steps (Algorithm 2's rule)", "sum_reward_bias", False),
     ("data", "mean true sum_r over N steps", "mean_sum_reward", False),
+    ("O, reward head (not used)", "reward MAE", "head_reward_mae", False),
+    ("O, reward head (not used)", "reward bias, non-crash steps", "head_reward_bias_no_crash", False),
+    ("O, reward head (not used)", "bias of sum_r over N steps", "head_sum_reward_bias", False),
 )  # fmt: skip
 STRUCTURED_ROWS = (
     ("C_struct", "F1 (%)", "f1", True), ("C_struct", "balanced accuracy (%)", "balanced_accuracy", True),
@@ -121,6 +124,8 @@ def _rows(cols: dict[str, Any], rows: tuple[tuple[str, str, str, bool], ...]) ->
     names = list(cols)
     out = ["| model | metric | " + " | ".join(names) + " |", "|---|---|" + "---|" * len(names)]
     for model, metric, key, pct in rows:
+        if key.startswith("head_") and not any(key in cols[c] for c in names):
+            continue  # the head's figures beside the route reward's: only when the route reward is used
         cells = [str(cols[c].get(key, "-")) if key == "bal_n" else _pm(cols[c].get(key), pct) for c in names]
         out.append(f"| {model} | {metric} | " + " | ".join(cells) + " |")
     return out
@@ -177,6 +182,21 @@ def _horizon_lines(rows: list[dict[str, Any]]) -> list[str]:
     return out
 
 
+def _reward_line(summary: dict[str, Any]) -> str:
+    """Where the predicted rewards come from (``reward_from``) and, for the route, its fitted values."""
+    rr = summary.get("route_reward")
+    if summary.get("reward_from", "head") != "route" or not rr:
+        return "Predicted rewards: the predictor's reward head (reward_from = head, the paper's)."
+    by = "`train`" if rr.get("fitted_by") == "train" else "`evaluate` (the models file predates it)"
+    return (
+        "Predicted rewards: r_pos of the distance from the ego's pixel to the nearest route pixel of the predicted "
+        f"frame (channel 1 above {rr['threshold']:.0f}, {rr['m_per_px']} m/px, delta {rr['delta']}, beta "
+        f"{rr['beta']}) plus an offset of {rr['offset']:+.4f} (reward_from = route); threshold and offset "
+        f"fitted by {by} on the training env's selection split ({rr.get('fit_transitions', '?')} non-crash "
+        "transitions; lowest reward MAE). The reward head's figures are listed beside the route reward's."
+    )
+
+
 def markdown(summary: dict[str, Any]) -> str:
     cols = summary["table"]
     secs = summary.get("seconds", {})
@@ -187,7 +207,7 @@ def markdown(summary: dict[str, Any]) -> str:
         f"models `{summary['models']}` (predictor `{summary.get('predictor', 'paper')}`, classifier target: "
         f"{summary.get('classifier_target', 'crash')}; training cost {cost} on {summary.get('device', 'cpu')}, "
         f"{summary.get('train_transitions', '?')} training transitions; verdicts by the "
-        f"{summary.get('verdict_model', 'image')} EPM).", "",
+        f"{summary.get('verdict_model', 'image')} EPM).", "", _reward_line(summary), "",
         "## The paper's EPM table, ours beside it", "", *paper_table(summary), "",
         "## Every score (held-out episodes; ± = std over bootstrap resamples of episodes)", "",
         *_rows(cols, DETAIL_ROWS), "",

@@ -29,6 +29,7 @@ from .fit import (
     structured_probabilities,  # fmt: skip
 )
 from .metrics import balanced_subset, binary_metrics
+from .models import RouteRewardPredictor
 
 CLASSIFIER_KEYS = ("accuracy", "precision", "recall", "f1", "balanced_accuracy")
 
@@ -93,6 +94,11 @@ def image_column(
         col[name] = bootstrap(eps, lambda m, k=key: err[k][m].mean(), n_boot, seed)  # fmt: skip
     col["frame_mae_ratio"] = col["frame_mae"][0] / max(col["copy_frame_mae"][0], 1e-12)
     col.update(sum_bias(err["reward_err"], tr, idx, horizon))
+    col["reward_from"] = "route" if isinstance(pred, RouteRewardPredictor) else "head"
+    if col["reward_from"] == "route":  # the head's figures beside the route reward's, on the same transitions
+        col["head_reward_mae"] = bootstrap(eps, lambda m: np.abs(err["head_reward_err"][m]).mean(), n_boot, seed)
+        head = sum_bias(err["head_reward_err"], tr, idx, horizon)
+        col.update({f"head_{k}": head[k] for k in ("sum_reward_bias", "reward_bias_no_crash")})
     return col
 
 
