@@ -18,6 +18,12 @@ from iddqn_sumo.schedules import InterventionConfig
 pytestmark = pytest.mark.sumo
 
 
+def cfg_thresholds() -> tuple[int, ...]:
+    from iddqn_sumo.epm.config import EPMConfig
+
+    return EPMConfig.tiny().predictive.route_thresholds
+
+
 def test_collect_train_evaluate_write_the_table(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     threads = torch.get_num_threads()
     torch.set_num_threads(1)  # on a shared 2-core machine two threads make the tiny networks ~10x slower
@@ -45,9 +51,17 @@ def test_collect_train_evaluate_write_the_table(tmp_path: Path, capsys: pytest.C
         assert main(["train", str(run), "--preset", "tiny", "--epochs", "1", "--threads", "1", "--no-progress"]) == 0
         assert json.loads((test / "collect.json").read_text())["scenario"] == "coastal"
         assert main(["evaluate", str(run), "--no-progress"]) == 0  # finds RUN/epm/test_coastal by itself
+        models = torch.load(run / "epm" / "models.pt", weights_only=True)
+        assert models["route_reward"]["threshold"] in cfg_thresholds()  # train fitted the route reward and stored it
+        assert main(["evaluate", str(run), "--no-progress", "--reward-from", "route"]) == 0
+        routed = json.loads((run / "epm" / "report.json").read_text())
+        assert routed["reward_from"] == "route" and routed["route_reward"]["fitted_by"] == "train"
+        assert {"head_reward_mae", "head_sum_reward_bias"} <= set(routed["table"]["testing env"])
+        assert main(["evaluate", str(run), "--no-progress", "--reward-from", "head"]) == 0
     finally:
         torch.set_num_threads(threads)
     report = json.loads((run / "epm" / "report.json").read_text())
+    assert report["reward_from"] == "head" and "head_reward_mae" not in report["table"]["training env"]
     assert set(report["table"]) == {"training env", "testing env"}
     assert report["table"]["testing env"]["scenario"] == "coastal"
     for col in report["table"].values():

@@ -74,11 +74,13 @@ class PredictiveConfig:
     """Share of the training groups held out to pick the best epoch (lowest validation loss) (1)."""
     batches_per_epoch: int = 0
     """Batches per epoch, drawn at random without replacement (0 = every training transition once) (1)."""
-    reward_from: str = "head"
+    reward_from: str = "route"
     """Where the predicted per-step reward comes from: ``head`` (the learned reward head, the paper's) or ``route``
     (the env's r_pos, ``reward.positional_reward``, of the distance from the ego's pixel to the nearest route pixel
     of the *predicted* frame, plus one offset for the rest of the reward; ``route_reward.py``). Used by every
-    consumer of predicted rewards: Algorithm 2's rollouts, the truth comparison and the report's scores."""
+    consumer of predicted rewards: Algorithm 2's rollouts, the truth comparison and the report's scores. The
+    default ``route`` won by the rule in docs/epm.md (training env's held-out episodes: reward MAE 0.147 vs 0.246,
+    bias of the 4-step sum -0.025 vs -0.066)."""
     route_thresholds: tuple[int, ...] = (128, 132, 140, 160, 200, 240)
     """Candidate values of the route channel above which a predicted pixel counts as route (markings are 128, the
     route 255); ``train`` keeps the one with the lowest reward MAE on the selection split, with the offset that
