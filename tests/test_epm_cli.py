@@ -57,11 +57,14 @@ def test_collect_train_evaluate_write_the_table(tmp_path: Path, capsys: pytest.C
         routed = json.loads((run / "epm" / "report.json").read_text())
         assert routed["reward_from"] == "route" and routed["route_reward"]["fitted_by"] == "train"
         assert {"head_reward_mae", "head_sum_reward_bias"} <= set(routed["table"]["testing env"])
+        assert {"ret_mae", "kappa_open", "agreement"} <= set(routed["truth_head"])  # the head's verdicts beside
+        assert "with the reward head instead" in (run / "epm" / "report.md").read_text()
         assert main(["evaluate", str(run), "--no-progress", "--reward-from", "head"]) == 0
     finally:
         torch.set_num_threads(threads)
     report = json.loads((run / "epm" / "report.json").read_text())
     assert report["reward_from"] == "head" and "head_reward_mae" not in report["table"]["training env"]
+    assert "truth_head" not in report
     assert set(report["table"]) == {"training env", "testing env"}
     assert report["table"]["testing env"]["scenario"] == "coastal"
     for col in report["table"].values():

@@ -369,6 +369,20 @@ def _reward_source(args: argparse.Namespace, cfg: EPMConfig, state: dict[str, An
     return cfg, with_reward_from(pred, cfg.predictive.reward_from, rr), route
 
 
+def _head_reference(head_pred: Any, clf: Any, q: Any, own: Transitions, truth: dict[str, Any], cfg: EPMConfig,
+                    light: Any) -> dict[str, Any]:  # fmt: skip
+    """Algorithm 2 and the truth comparison at N with the reward head instead of the route reward (reported
+    beside the route's, not used for the verdicts)."""
+    from .counterfactual import TRUTH_KEYS, algorithm2, compare_truth
+
+    thr = cfg.classifier.threshold
+    a2 = algorithm2(head_pred, clf, q, own, cfg.horizon, light, thr, cfg.seed, cfg.ties_agree)
+    c = compare_truth(head_pred, clf, own, truth, a2, cfg.horizon, light, thr, cfg.seed, cfg.ties_agree)
+    out = {k: c[k] for k in TRUTH_KEYS if k in c}
+    out.update(agreement=float(a2["agree"].mean()), mean_agent=float(a2["epm"]["ret"].mean()))
+    return out
+
+
 def evaluate(args: argparse.Namespace) -> int:
     from ..networks import DuelingQNetwork
     from ..runs import load_checkpoint
@@ -420,6 +434,8 @@ def evaluate(args: argparse.Namespace) -> int:
         summary["truth"] = {k: v for k, v in cmp.items() if isinstance(v, int | float)}
         summary["truth"]["horizon"] = int(truth["actions"].shape[1])
         summary["truth_horizons"] = truth_by_horizon(truth, cfg.truth_horizons, step_s, alg2, alg2_at, cmp_at)
+        if hasattr(pred, "inner") and judge is None:  # the route reward: the head's verdicts beside it
+            summary["truth_head"] = _head_reference(pred.inner, clf, q, own, truth, cfg, light)
     summary["gallery"] = _gallery(paths.epm, own, alg2, cmp, cfg.gallery) if n else []
     write_report(paths.epm, summary)
     print(f"report: {run / 'epm' / 'report.md'}")

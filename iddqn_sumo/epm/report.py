@@ -164,6 +164,17 @@ def _truth_lines(t: dict[str, Any]) -> list[str]:
     ]  # fmt: skip
 
 
+def _head_line(h: dict[str, Any]) -> list[str]:
+    """The same at N with the reward head instead of the route reward (not used for the verdicts)."""
+    return [
+        f"- with the reward head instead (not used): the EPM sides with the human in {100 * h['agreement']:.1f} % "
+        f"(mean predicted sum_r_agent {h['mean_agent']:.3f}); EPM verdict = true verdict "
+        f"{100 * h['verdict_agreement_open']:.1f} %, kappa {_pm(h.get('kappa_open'))} (open loop), "
+        f"{100 * h['verdict_agreement_closed']:.1f} %, kappa {_pm(h.get('kappa_closed'))} (Algorithm 2); MAE of "
+        f"predicted sum_r_agent {h['ret_mae']:.3f}",
+    ]
+
+
 def _horizon_lines(rows: list[dict[str, Any]]) -> list[str]:
     """The truth comparison at every horizon N (the recorded rollouts cut to N)."""
     out = ["### Against the truth by horizon N (open loop = models rolled with the true actions)", "",
@@ -229,6 +240,8 @@ def markdown(summary: dict[str, Any]) -> str:
     t = summary.get("truth")
     if t and t.get("matched"):
         lines += _truth_lines(t)
+        if summary.get("truth_head"):
+            lines += _head_line(summary["truth_head"])
     else:
         lines += ["", "No true counterfactuals in this run (`counterfactual/` is empty or absent)."]
     if summary.get("truth_horizons"):
