@@ -57,15 +57,14 @@ def prereg_command(args: argparse.Namespace) -> int:
     import datetime
 
     from iddqn_sumo.config import atomic_write_bytes
-    from iddqn_sumo.study_config import load_study
 
     from .power import power_table
-    from .prereg import choose_seeds, git_state, render
+    from .prereg import choose_seeds, git_state, read_study, render
     from .runs import load_runs
 
     if args.out.exists():
         raise ValueError(f"{args.out} exists: a pre-registration is never overwritten; append a dated amendment")
-    study = load_study(args.study)
+    study = read_study(args.study)
     rows = power_table(load_runs(args.pilot), study.eval_episodes)
     choice = choose_seeds(rows, args.max_seeds)
     if len(study.seeds) != choice.seeds:

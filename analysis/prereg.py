@@ -16,11 +16,10 @@ from __future__ import annotations
 import hashlib
 import math
 import subprocess
+import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
-
-from iddqn_sumo.study_config import StudyConfig
 
 from .claims import CLAIMS
 from .power import ALPHA, POWER, power
@@ -29,6 +28,51 @@ MIN_SEEDS = 5
 """Fewest seeds per method of a main study (issue 21) (seeds)."""
 EVAL_METRICS = ("residential", "coastal")
 """The metrics whose paper differences set the seed count (the paper's Table III envs)."""
+
+
+STUDY_FIELDS = ("name", "preset", "steps", "seeds", "train_scenario", "eval_scenarios", "eval_episodes")
+"""What a pre-registered study file states explicitly in ``[study]`` (no defaults taken on trust)."""
+
+
+@dataclass(frozen=True)
+class StudyFacts:
+    """What the pre-registration states of the study file (read from the TOML: analysis reads files only)."""
+
+    name: str
+    """Study name."""
+    preset: str
+    """TrainConfig preset of every cell."""
+    steps: int
+    """Env steps per cell (steps)."""
+    seeds: tuple[int, ...]
+    """Seeds of every variant without its own."""
+    train_scenario: str
+    """Scenario trained on."""
+    eval_scenarios: tuple[str, ...]
+    """Scenarios evaluated on."""
+    eval_episodes: int
+    """Greedy evaluation episodes per seed and scenario (1)."""
+    variants: tuple[str, ...]
+    """Variant names, in the file's order."""
+
+
+def read_study(path: Path) -> StudyFacts:
+    """The study file's facts; a ValueError names a field the file leaves to a default."""
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        raise ValueError(f"cannot read study file {path}: {e}") from None
+    head = data.get("study", {})
+    missing = [f for f in STUDY_FIELDS if f not in head]
+    if missing:
+        raise ValueError(f"{path}: [study] leaves {', '.join(missing)} to defaults; a pre-registered study states "
+                         "every one of them")  # fmt: skip
+    names = tuple(str(v.get("name", "")) for v in data.get("variants", []))
+    if not names:
+        raise ValueError(f"{path} has no [[variants]]")
+    return StudyFacts(str(head["name"]), str(head["preset"]), int(head["steps"]), tuple(head["seeds"]),
+                      str(head["train_scenario"]), tuple(head["eval_scenarios"]), int(head["eval_episodes"]),
+                      names)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -90,11 +134,11 @@ def _num(x: Any, digits: int = 1) -> str:
     return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else f"{x:.{digits}f}"
 
 
-def render(study: StudyConfig, study_file: Path, rows: list[dict[str, Any]], choice: SeedChoice, *,
+def render(study: StudyFacts, study_file: Path, rows: list[dict[str, Any]], choice: SeedChoice, *,
            pilot: Path, commit: str, date: str, max_seeds: int) -> str:  # fmt: skip
     """The pre-registration's Markdown."""
     digest = hashlib.sha256(study_file.read_bytes()).hexdigest()[:16]
-    methods = ", ".join(v.name for v in study.variants)
+    methods = ", ".join(study.variants)
     lines = [
         f"# Pre-registration: study `{study.name}`", "",
         f"Written {date}, before the first cell of this study ran. Analysis code: commit `{commit}`.", "",

@@ -10,10 +10,11 @@ import pytest
 
 from analysis import power
 from analysis.__main__ import main
-from analysis.prereg import MIN_SEEDS, choose_seeds, git_state, render
+from analysis.prereg import MIN_SEEDS, choose_seeds, git_state, read_study, render
 from analysis.runs import load_runs
-from iddqn_sumo.study_config import load_study
 from tests.synthetic_study import make_study
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def _row(metric: str, delta: float, sigma_seed: float, better: str = "a", worse: str = "b") -> dict:
@@ -58,6 +59,15 @@ def _repo(tmp: Path) -> Path:
     return tmp
 
 
+def test_the_repository_main_study_states_what_is_registered(tmp_path: Path) -> None:
+    facts = read_study(ROOT / "studies" / "main.toml")
+    assert facts.steps == 100_000 and facts.eval_episodes >= 50 and "iddqn-decay" in facts.variants
+    bare = tmp_path / "bare.toml"
+    bare.write_text('[study]\nname = "x"\n[[variants]]\nname = "a"\nmethod = "iddqn"\n')
+    with pytest.raises(ValueError, match="leaves preset, steps, seeds"):
+        read_study(bare)
+
+
 def test_git_state_names_head_and_refuses_uncommitted_code(tmp_path: Path) -> None:
     repo = _repo(tmp_path)
     head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=repo, capture_output=True, text=True).stdout.strip()
@@ -71,8 +81,8 @@ def test_the_file_names_the_count_the_commit_and_every_claim(tmp_path: Path) -> 
     study_dir = make_study(tmp_path / "pilot")
     rows = power.power_table(load_runs(study_dir), episodes=50)
     choice = choose_seeds(rows, max_seeds=7)
-    cfg = load_study(study_dir / "study.toml")
-    text = render(cfg, study_dir / "study.toml", rows, choice, pilot=study_dir, commit="abc123", date="today",
+    cfg = read_study(ROOT / "studies" / "main.toml")
+    text = render(cfg, ROOT / "studies" / "main.toml", rows, choice, pilot=study_dir, commit="abc123", date="today",
                   max_seeds=7)  # fmt: skip
     assert "commit `abc123`" in text and f"Seeds per method: **{choice.seeds}**" in text
     assert text.count("\n| C") == len(rows) + len(choice.underpowered)  # one line per power row (+ the short list)
@@ -80,15 +90,13 @@ def test_the_file_names_the_count_the_commit_and_every_claim(tmp_path: Path) -> 
 
 
 def test_cli_refuses_a_seed_mismatch_and_never_overwrites(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
-    study = make_study(tmp_path / "pilot")  # 2 seeds per variant; its study file asks for 2 seeds
+    pilot = make_study(tmp_path / "pilot")
+    two = tmp_path / "two_seeds.toml"  # the main study's file with 2 seeds: below the rule's floor of 5
+    two.write_text((ROOT / "studies" / "main.toml").read_text().replace("seeds = [0, 1, 2, 3, 4]", "seeds = [0, 1]"))
     out = tmp_path / "prereg.md"
-    # the rule asks for at least 5 seeds: a 2-seed study file is refused, nothing written
-    assert (
-        main(["prereg", str(study), "--study", str(study / "study.toml"), "--max-seeds", "8", "--out", str(out)]) != 0
-    )
-    assert not out.exists() and "the rule chooses" in capsys.readouterr().err
+    args = ["prereg", str(pilot), "--study", str(two), "--max-seeds", "8", "--out", str(out)]
+    assert main(args) != 0
+    assert not out.exists() and "has 2 seeds and the rule chooses" in capsys.readouterr().err
     out.write_text("the original\n")
-    assert (
-        main(["prereg", str(study), "--study", str(study / "study.toml"), "--max-seeds", "8", "--out", str(out)]) != 0
-    )
+    assert main(args) != 0
     assert out.read_text() == "the original\n" and "never overwritten" in capsys.readouterr().err
