@@ -54,6 +54,8 @@ class StudyFacts:
     """Greedy evaluation episodes per seed and scenario (1)."""
     variants: tuple[str, ...]
     """Variant names, in the file's order."""
+    own_seeds: tuple[tuple[str, int], ...] = ()
+    """(variant, seed count) of the variants with seeds of their own (the ablations) (seeds)."""
 
 
 def read_study(path: Path) -> StudyFacts:
@@ -70,9 +72,10 @@ def read_study(path: Path) -> StudyFacts:
     names = tuple(str(v.get("name", "")) for v in data.get("variants", []))
     if not names:
         raise ValueError(f"{path} has no [[variants]]")
+    own = tuple((str(v["name"]), len(v["seeds"])) for v in data["variants"] if v.get("seeds"))
     return StudyFacts(str(head["name"]), str(head["preset"]), int(head["steps"]), tuple(head["seeds"]),
                       str(head["train_scenario"]), tuple(head["eval_scenarios"]), int(head["eval_episodes"]),
-                      names)  # fmt: skip
+                      names, own)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -147,6 +150,8 @@ def render(study: StudyFacts, study_file: Path, rows: list[dict[str, Any]], choi
         f"cell, trained on `{study.train_scenario}`.",
         f"- Variants: {methods}.",
         f"- Seeds per method: **{choice.seeds}** (`{list(study.seeds)}` in the study file must match; see below).",
+        *([f"- Variants with seeds of their own: {', '.join(f'{n} ({k})' for n, k in study.own_seeds)}."]
+          if study.own_seeds else []),
         f"- Evaluation: {study.eval_episodes} greedy episodes per seed on each of {', '.join(study.eval_scenarios)}.",
         "", "## The test of every claim",
         "- Each claim of `analysis/claims.py` (below) is checked on every evaluation env: the difference better - "

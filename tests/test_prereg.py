@@ -86,7 +86,7 @@ def test_the_file_names_the_count_the_commit_and_every_claim(tmp_path: Path) -> 
                   max_seeds=7)  # fmt: skip
     assert "commit `abc123`" in text and f"Seeds per method: **{choice.seeds}**" in text
     assert text.count("\n| C") == len(rows) + len(choice.underpowered)  # one line per power row (+ the short list)
-    assert "## Amendments" in text
+    assert "## Amendments" in text and "abl-delta-0.1 (3)" in text  # the ablations' own seed counts
 
 
 def test_cli_refuses_a_seed_mismatch_and_never_overwrites(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
