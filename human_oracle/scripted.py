@@ -35,6 +35,7 @@ import numpy as np
 from iddqn_sumo.config import EgoConfig, ObsConfig, check
 from iddqn_sumo.dynamics import steer_deg_to_action
 
+from .avoid import Pursuit, choose_target, frenet, half_extent_across, with_origin
 from .policy import HumanPolicy
 from .search import search_steer
 
@@ -44,6 +45,8 @@ RETURN_MARGIN_M = 1.0
 """Extra predicted clearance needed before the driver steers back from an avoidance offset to the route (m)."""
 AIM_RATE_MPS = 3.0
 """Fastest sideways motion of the pure-pursuit aim point when the chosen offset changes (m/s)."""
+QUICK_CLEAR_M = 2.0
+"""Clearance of the route under the linear prediction above which the closed-loop avoidance does not plan (m)."""
 ROAD_MARGIN_M = 0.5
 """Road the avoidance wants beyond each side of the car when it shifts (m)."""
 """Time the car needs to move to a new lateral offset, in the avoidance's prediction (s)."""
@@ -72,6 +75,10 @@ class DriverConfig:
     """Shortest look-ahead distance (m)."""
     avoid: bool = True
     """Steer around obstacles predicted to enter the car's corridor."""
+    avoid_model: str = field(default="offsets", metadata={"omit_default": True})
+    """How it picks its avoidance offset: 'offsets' (a fixed list, each predicted as a linear shift over
+    ``SHIFT_TIME_S``) or 'closed_loop' (plans predicted with its own pure pursuit and the env's bicycle model,
+    :mod:`human_oracle.avoid`)."""
     horizon_s: float = 3.0
     """How far ahead in time obstacles are predicted (s)."""
     margin_m: float = 0.6
@@ -88,6 +95,10 @@ class DriverConfig:
         check(self.reaction_delay_s >= 0 and self.steer_noise_deg >= 0, "driver delay and noise must be >= 0")
         check(self.control in ("search", "pursuit"), f"driver.control={self.control!r}: use 'search' or 'pursuit'")
         check(1.2 <= self.search_horizon_s <= 4, "driver.search_horizon_s must lie in [1.2, 4] s")
+        check(
+            self.avoid_model in ("offsets", "closed_loop"),
+            f"driver.avoid_model={self.avoid_model!r}: use 'offsets' or 'closed_loop'",
+        )
         check(self.lookahead_s > 0 and self.lookahead_min_m > 0, "driver look-ahead must be > 0")
         check(self.horizon_s > 0 and self.margin_m >= 0, "driver horizon must be > 0 and margin >= 0")
         check(abs(self.bias_m) <= 3.0, "driver.bias_m must lie in [-3, 3] m (a lane is about 3.5 m wide)")
@@ -140,7 +151,9 @@ class ScriptedDriver(HumanPolicy):
         """The noise-free steering angle for what is seen in (obs, info) (deg)."""
         path = np.asarray(info["route_ahead"], dtype=np.float64)
         speed = float(info.get("speed_kmh", 36.0)) / 3.6
-        if self.cfg.avoid:
+        if self.cfg.avoid and self.cfg.avoid_model == "closed_loop":
+            self._offset = self._plan_offset(obs, info, path, speed)
+        elif self.cfg.avoid:
             self._offset = self._choose_offset(obs, info, path, speed)
         # move the aim toward the chosen offset at a bounded lateral rate: no bang-bang swerves
         step = AIM_RATE_MPS * self.dt
@@ -152,7 +165,7 @@ class ScriptedDriver(HumanPolicy):
         drivable = obs["image"][-3] if self.obs_cfg is not None else None
         steer_now = math.radians(float(info.get("steer_deg", 0.0)))
         horizon = self.cfg.search_horizon_s
-        pts = _with_origin(aim_path)
+        pts = with_origin(aim_path)
         return search_steer(pts, speed, steer_now, self.ego, self.dt, horizon, drivable, self.obs_cfg)
 
     def _pure_pursuit(self, path: np.ndarray, speed: float) -> float:
@@ -189,6 +202,20 @@ class ScriptedDriver(HumanPolicy):
                 best, best_key = off, key
         return best
 
+    def _plan_offset(self, obs: dict[str, np.ndarray], info: dict[str, Any], path: np.ndarray, speed: float) -> float:
+        """The aim offset of the closed-loop avoidance (:func:`human_oracle.avoid.choose_target`)."""
+        obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
+        obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
+        c = self.cfg
+        if self._offset == 0.0 and self._clearance(0.0, obstacles, path, speed) >= QUICK_CLEAR_M:
+            return 0.0  # nothing comes near the route: no need to plan (most steps)
+        p = Pursuit(c.lookahead_s, c.lookahead_min_m, AIM_RATE_MPS, self.dt, c.horizon_s, c.margin_m)
+        drivable = obs["image"][-3] if self.obs_cfg is not None else None
+        steer = math.radians(float(info.get("steer_deg", 0.0)))
+        biased = _offset_path(path, c.bias_m) if c.bias_m else path
+        args = (drivable, self.obs_cfg, self.ego, p, RETURN_MARGIN_M)
+        return choose_target(biased, obstacles, speed, steer, self._aim, self._offset, *args)
+
     def _clear(self, offset: float, obstacles: np.ndarray, path: np.ndarray, speed: float) -> bool:
         return self._clearance(offset, obstacles, path, speed) >= 0.0
 
@@ -205,20 +232,20 @@ class ScriptedDriver(HumanPolicy):
         if not len(obstacles):
             return math.inf
         worst = math.inf
-        pts = _with_origin(path)
+        pts = with_origin(path)
         seg = np.diff(pts, axis=0)
         s_nodes = np.concatenate([[0.0], np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))])
         times = np.arange(0.0, self.cfg.horizon_s + 1e-9, 0.2)
-        s0, d0 = _frenet(np.zeros((1, 2)), pts, s_nodes)
+        s0, d0, _ = frenet(np.zeros((1, 2)), pts, s_nodes)
         s_e = s0[0] + speed * times
         d_e = d0[0] + (offset - d0[0]) * np.minimum(1.0, times / SHIFT_TIME_S)
         for ob in obstacles:
             kind = int(ob[7])
             if kind == 3:  # animal: straight line at constant velocity
                 xy = ob[None, 0:2] + times[:, None] * ob[None, 3:5]
-                s_o, d_o = _frenet(xy, pts, s_nodes)
+                s_o, d_o, _ = frenet(xy, pts, s_nodes)
             else:
-                s_c, d_c = _frenet(ob[None, 0:2], pts, s_nodes)
+                s_c, d_c, _ = frenet(ob[None, 0:2], pts, s_nodes)
                 k = min(int(np.searchsorted(s_nodes, s_c[0])), len(seg) - 1)
                 t = seg[k] / max(float(np.hypot(*seg[k])), 1e-9)
                 v_s = float(ob[3] * t[0] + ob[4] * t[1]) if kind == 1 else 0.0
@@ -227,7 +254,7 @@ class ScriptedDriver(HumanPolicy):
                 if s_c[0] < s0[0] - 1.0 and abs(d_c[0] - d0[0]) < 2.0:
                     continue  # a vehicle behind us in our lane brakes for us
             reach = (self.ego.length_m + max(ob[5], ob[6])) / 2 + self.cfg.margin_m
-            across = (self.ego.width_m + 2 * _half_extent_across(ob)) / 2 + self.cfg.margin_m
+            across = (self.ego.width_m + 2 * half_extent_across(ob)) / 2 + self.cfg.margin_m
             gap = np.maximum(np.abs(s_o - s_e) - reach, np.abs(d_o - d_e) - across)
             worst = min(worst, float(gap.min()))
         return worst
@@ -251,39 +278,6 @@ class ScriptedDriver(HumanPolicy):
             if (drivable[rows[ok], cols[ok]] < 40).any():
                 return False
         return True
-
-
-def _half_extent_across(ob: np.ndarray) -> float:
-    """Half of an obstacle's extent across the ego's heading (m)."""
-    yaw = ob[2]
-    return 0.5 * (abs(ob[5] * math.sin(yaw)) + abs(ob[6] * math.cos(yaw)))
-
-
-def _with_origin(path: np.ndarray) -> np.ndarray:
-    """The route-ahead points with one more in front, at the nearest route waypoint (they start 2 m past it)."""
-    first = path[0] - (path[1] - path[0]) if len(path) > 1 else path[0]
-    return np.vstack([first, path])
-
-
-def _frenet(xy: np.ndarray, pts: np.ndarray, s_nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Arc length s and signed lateral offset d (left positive) of points (N, 2) relative to a polyline."""
-    a = pts[:-1]
-    ab = pts[1:] - a
-    len2 = np.maximum((ab**2).sum(axis=1), 1e-12)
-    rel = xy[:, None, :] - a[None, :, :]
-    u = np.clip((rel * ab[None]).sum(axis=2) / len2[None], 0.0, 1.0)
-    proj = a[None] + u[..., None] * ab[None]
-    dist2 = ((xy[:, None, :] - proj) ** 2).sum(axis=2)
-    k = np.argmin(dist2, axis=1)
-    idx = np.arange(len(xy))
-    seg_len = np.sqrt(len2[k])
-    s = s_nodes[k] + u[idx, k] * seg_len
-    cross = ab[k, 0] * rel[idx, k, 1] - ab[k, 1] * rel[idx, k, 0]
-    d = np.sign(cross) * np.sqrt(dist2[idx, k])
-    # beyond the ends, extrapolate along the end segments
-    before = (k == 0) & (u[idx, k] <= 0.0)
-    s[before] = -np.hypot(*(xy[before] - pts[0]).T) if before.any() else s[before]
-    return s, d
 
 
 def _offset_path(path: np.ndarray, offset: float) -> np.ndarray:
