@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 
 from iddqn_sumo.config import EgoConfig, ObsConfig
@@ -30,8 +31,8 @@ TARGETS_M = (0.0, 0.6, -0.6, 1.2, -1.2, 1.8, -1.8, 2.4, -2.4, 3.0, -3.0, 3.6, -3
 """Lateral aim offsets a plan may move to (m, positive = left)."""
 DELAYS_S = (0.0, 0.5, 1.0, 1.5)
 """How long a plan keeps the current aim before it moves to its target (s)."""
-ROAD_MARGIN_M = 0.25
-"""Road a safe plan wants beyond the car's outline (m)."""
+ROAD_MARGIN_M = 0.5
+"""Road a safe plan wants beyond the car's outline, unless the route itself gives less (m)."""
 OFFROAD_GAP_M = -1.0
 """Clearance a plan whose outline leaves the road counts as (m): as bad as a 1 m overlap."""
 COMFORT_M = 0.6
@@ -142,21 +143,18 @@ def simulate(
 
 def aim_schedules(aim: float, target: float, p: Pursuit, steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every plan's aim offset at every predicted step (N, T), its target and its delay (N,); plan 0 is "to the
-    route, now"."""
+    route, now". A delayed plan whose target is the current one is the same as no delay and is left out."""
+    grid = [(d, g) for d in DELAYS_S for g in TARGETS_M if d == 0.0 or g != target]
+    delays = np.array([d for d, _ in grid])
+    targets = np.array([g for _, g in grid])
+    goal = np.where(p.dt * np.arange(steps)[None] < delays[:, None], target, targets[:, None])
     rate = p.aim_rate_mps * p.dt
-    rows, targets, delays = [], [], []
-    for delay in DELAYS_S:
-        for goal in TARGETS_M:
-            if delay > 0 and goal == target:
-                continue  # the same as no delay
-            a, row = aim, []
-            for k in range(steps):
-                a += float(np.clip((target if k * p.dt < delay else goal) - a, -rate, rate))
-                row.append(a)
-            rows.append(row)
-            targets.append(goal)
-            delays.append(delay)
-    return np.asarray(rows), np.asarray(targets), np.asarray(delays)
+    aims = np.empty((len(grid), steps))
+    a = np.full(len(grid), aim)
+    for k in range(steps):
+        a = a + np.clip(goal[:, k] - a, -rate, rate)
+        aims[:, k] = a
+    return aims, targets, delays
 
 
 def obstacle_tracks(
@@ -210,30 +208,46 @@ def plan_gaps(
     return worst
 
 
+def _room(px: np.ndarray, py: np.ndarray, inside_m: np.ndarray, cfg: ObsConfig) -> np.ndarray:
+    """Road between points (ego frame, m) and the road's edge in the raster (m; negative = off; inf = unseen)."""
+    cols = np.rint(cfg.width_px / 2 - py / cfg.m_per_px).astype(int)
+    rows = np.rint(cfg.ego_row - px / cfg.m_per_px).astype(int)
+    seen = (cols >= 0) & (cols < cfg.width_px) & (rows >= 0) & (rows < cfg.height_px)
+    room = np.full(px.shape, np.inf)
+    room[seen] = inside_m[rows[seen], cols[seen]] - 0.5 * cfg.m_per_px  # from the pixel's centre to its edge
+    return room
+
+
 def road_ok(
-    xs: np.ndarray, ys: np.ndarray, yaws: np.ndarray, drivable: np.ndarray | None, cfg: ObsConfig | None, ego: EgoConfig
+    xs: np.ndarray,
+    ys: np.ndarray,
+    yaws: np.ndarray,
+    targets: np.ndarray,
+    path: np.ndarray,
+    drivable: np.ndarray | None,
+    cfg: ObsConfig | None,
+    ego: EgoConfig,
 ) -> np.ndarray:
-    """Does each plan (N,) keep the car's outline, as it is and widened by ROAD_MARGIN_M, on the road the raster
-    shows, at least as well as plan 0 (the route: how the driver drives anyway; the coarse raster and the pure pursuit's
-    corner cutting must not make it look unsafe)?"""
+    """Does each plan (N,) keep the car's outline ``ROAD_MARGIN_M`` inside the road the raster shows, or at least
+    as far inside as plan 0 (the route: how the driver drives anyway, so the coarse raster and the pure pursuit's
+    corner cutting do not make the route look unsafe)? Checked on the predicted outline and, since the car keeps
+    its target beyond the horizon, on the target's offset path seen in the raster, a car's width wide."""
     n = xs.shape[0]
     if drivable is None or cfg is None:
         return np.ones(n, bool)
-    ok = np.ones(n, bool)
+    inside_m = cv2.distanceTransform((drivable >= ROAD_LEVEL).astype(np.uint8), cv2.DIST_L2, 3) * cfg.m_per_px
+    hl, hw = ego.length_m / 2, ego.width_m / 2
     c, s = np.cos(yaws), np.sin(yaws)
-    for margin in (0.0, ROAD_MARGIN_M):
-        hl, hw = ego.length_m / 2 + margin, ego.width_m / 2 + margin
-        count = np.zeros(n, np.int64)
-        for fx, fy in ((hl, hw), (hl, -hw), (-hl, hw), (-hl, -hw), (0.0, hw), (0.0, -hw)):
-            px, py = xs + fx * c - fy * s, ys + fx * s + fy * c
-            cols = np.rint(cfg.width_px / 2 - py / cfg.m_per_px).astype(int)
-            rows = np.rint(cfg.ego_row - px / cfg.m_per_px).astype(int)
-            inside = (cols >= 0) & (cols < cfg.width_px) & (rows >= 0) & (rows < cfg.height_px)
-            off = np.zeros_like(inside)
-            off[inside] = drivable[rows[inside], cols[inside]] < ROAD_LEVEL
-            count += off.sum(axis=1)
-        ok &= count <= count[0]
-    return ok
+    clear = np.full(n, np.inf)
+    for fx, fy in ((hl, hw), (hl, -hw), (-hl, hw), (-hl, -hw), (0.0, hw), (0.0, -hw)):
+        room = _room(xs + fx * c - fy * s, ys + fx * s + fy * c, inside_m, cfg)
+        clear = np.minimum(clear, room.min(axis=1))
+    nrm = normals(np.vstack([[0.0, 0.0], path]))[1:]
+    static = np.full(n, np.inf)
+    for side in (-hw, hw):
+        q = path[None] + (targets[:, None, None] + side) * nrm[None]  # (N, P, 2)
+        static = np.minimum(static, _room(q[..., 0], q[..., 1], inside_m, cfg).min(axis=1))
+    return (clear >= min(float(clear[0]), ROAD_MARGIN_M)) & (static >= min(float(static[0]), ROAD_MARGIN_M))
 
 
 def choose_target(
@@ -256,7 +270,7 @@ def choose_target(
     aims, targets, delays = aim_schedules(aim, target, p, steps)
     xs, ys, yaws = simulate(path, aims, speed, steer, ego, p)
     gap = plan_gaps(xs, ys, yaws, obstacles, path, ego, p.margin_m, p.dt)
-    road = road_ok(xs, ys, yaws, drivable, cfg, ego)
+    road = road_ok(xs, ys, yaws, targets, path, drivable, cfg, ego)
     gap = np.where(road, gap, np.minimum(gap, OFFROAD_GAP_M))
     if gap[0] >= (0.0 if target == 0.0 else return_margin):  # plan 0: to the route, now
         return 0.0
