@@ -35,12 +35,21 @@ ROAD_MARGIN_M = 0.5
 """Road a safe plan wants beyond the car's outline, unless the route itself gives less (m)."""
 OFFROAD_GAP_M = -1.0
 """Clearance a plan whose outline leaves the road counts as (m): as bad as a 1 m overlap."""
-COMFORT_M = 0.6
+ROBUST_M = 0.3
+"""Clearance beyond the margin that a plan needs to be preferred over plans that are only just clear (m)."""
+COMFORT_M = 1.0
 """Clearance above the margin beyond which more clearance is worth nothing (m)."""
-TARGET_COST = 0.15
+CLEARANCE_WEIGHT = 2.0
+"""Worth of a metre of predicted clearance, up to COMFORT_M (racing an animal across, 0.1 s of hesitation costs
+a quarter of a metre: prefer room to a small offset)."""
+TARGET_COST = 0.05
 """Price per metre of a plan's target beside the route (m of clearance per m)."""
-CHANGE_COST = 0.3
+CHANGE_COST = 0.1
 """Price per metre of a plan's target away from the current target (m of clearance per m): commit to a side."""
+ONCOMING_D_M = 3.3
+"""Where a vehicle beyond the end of the route ahead is predicted across the route (m, left positive): an oncoming
+one in the lane beside the ego's (lanes are 3.2-3.5 m), one going the same way in the ego's lane; the straight
+continuation of the route's end would put a car on a curve metres off its lane."""
 ROAD_LEVEL = 40
 """Drivable-channel grey level below which a pixel is not road."""
 
@@ -141,10 +150,15 @@ def simulate(
     return out[0], out[1], out[2]
 
 
-def aim_schedules(aim: float, target: float, p: Pursuit, steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def aim_schedules(
+    aim: float, target: float, p: Pursuit, steps: int, pending: tuple[float, float] | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every plan's aim offset at every predicted step (N, T), its target and its delay (N,); plan 0 is "to the
-    route, now". A delayed plan whose target is the current one is the same as no delay and is left out."""
+    route, now". A delayed plan whose target is the current one is the same as no delay and is left out; the
+    plan the driver committed to (``pending``: target, delay left) is the last one."""
     grid = [(d, g) for d in DELAYS_S for g in TARGETS_M if d == 0.0 or g != target]
+    if pending is not None:
+        grid.append((pending[1], pending[0]))
     delays = np.array([d for d, _ in grid])
     targets = np.array([g for _, g in grid])
     goal = np.where(p.dt * np.arange(steps)[None] < delays[:, None], target, targets[:, None])
@@ -173,6 +187,12 @@ def obstacle_tracks(
             v_s = float(ob[3] * t[0] + ob[4] * t[1]) if kind == 1 else 0.0
             if s_c[0] < -1.0 and abs(d_c[0] - d_ego) < 2.0:
                 continue  # a vehicle behind us in our lane brakes for us
+            if kind == 1 and s_c[0] > s_nodes[-1]:  # beyond the route ahead: follows its lane, in its lane
+                v_s = math.copysign(math.hypot(ob[3], ob[4]), v_s)
+                d_c[0] = ONCOMING_D_M if v_s < 0 else 0.0
+                s_o, d_o = s_c[0] + v_s * times, np.full_like(times, d_c[0])
+                tracks.append((s_o, d_o, ob[5] / 2, ob[6] / 2))
+                continue
             s_o, d_o = s_c[0] + v_s * times, np.full_like(times, d_c[0])
         tracks.append((s_o, d_o, max(ob[5], ob[6]) / 2, half_extent_across(ob)))
     return tracks
@@ -262,22 +282,29 @@ def choose_target(
     ego: EgoConfig,
     p: Pursuit,
     return_margin: float,
-) -> float:
-    """The aim offset (m) the driver moves toward now; ``target`` is its current one, ``aim`` its current aim."""
+    pending: tuple[float, float] | None = None,
+) -> tuple[float, tuple[float, float] | None]:
+    """The aim offset (m) the driver moves toward now and the delayed plan it commits to, if any (target, delay
+    left, s); ``target`` is its current offset, ``aim`` its current aim, ``pending`` the plan it committed to at
+    the last step (so a wait is not put off at every step)."""
     if not len(obstacles):
-        return 0.0
+        return 0.0, None
     steps = max(1, int(round(p.horizon_s / p.dt)))
-    aims, targets, delays = aim_schedules(aim, target, p, steps)
+    aims, targets, delays = aim_schedules(aim, target, p, steps, pending)
     xs, ys, yaws = simulate(path, aims, speed, steer, ego, p)
     gap = plan_gaps(xs, ys, yaws, obstacles, path, ego, p.margin_m, p.dt)
     road = road_ok(xs, ys, yaws, targets, path, drivable, cfg, ego)
     gap = np.where(road, gap, np.minimum(gap, OFFROAD_GAP_M))
     if gap[0] >= (0.0 if target == 0.0 else return_margin):  # plan 0: to the route, now
-        return 0.0
-    cost = TARGET_COST * np.abs(targets) + CHANGE_COST * np.abs(targets - target) - np.minimum(gap, COMFORT_M)
-    safe = gap >= 0.0
-    if safe.any():
-        i = int(np.argmin(np.where(safe, cost, np.inf)))
-    else:  # no safe plan: the most clearance, on the road if any plan stays on it (the road is certain)
-        i = int(np.argmax(np.where(road | ~road.any(), gap, -np.inf) - 1e-3 * cost))
-    return float(targets[i]) if delays[i] == 0.0 else float(target)  # a delayed plan keeps the target for now
+        return 0.0, None
+    cost = TARGET_COST * np.abs(targets) + CHANGE_COST * np.abs(targets - target)
+    cost = cost - CLEARANCE_WEIGHT * np.minimum(gap, COMFORT_M)
+    robust, safe, now = gap >= ROBUST_M, gap >= 0.0, delays <= 0.0
+    if safe.any():  # the cheapest plan with room to spare for what the prediction gets wrong, else the cheapest safe
+        i = int(np.argmin(np.where(robust if robust.any() else safe, cost, np.inf)))
+    else:  # no safe plan: act now with the most clearance, on the road if any plan stays on it (it is certain)
+        keep = now & (road | ~(road & now).any())
+        i = int(np.argmax(np.where(keep, gap, -np.inf) - 1e-3 * cost))
+    if now[i]:
+        return float(targets[i]), None
+    return float(target), (float(targets[i]), float(delays[i]) - p.dt)  # wait (e.g. for an oncoming car to pass)

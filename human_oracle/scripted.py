@@ -45,7 +45,7 @@ RETURN_MARGIN_M = 1.0
 """Extra predicted clearance needed before the driver steers back from an avoidance offset to the route (m)."""
 AIM_RATE_MPS = 3.0
 """Fastest sideways motion of the pure-pursuit aim point when the chosen offset changes (m/s)."""
-QUICK_CLEAR_M = 2.0
+QUICK_CLEAR_M = 1.0
 """Clearance of the route under the linear prediction above which the closed-loop avoidance does not plan (m)."""
 ROAD_MARGIN_M = 0.5
 """Road the avoidance wants beyond each side of the car when it shifts (m)."""
@@ -124,12 +124,14 @@ class ScriptedDriver(HumanPolicy):
         self._rng = np.random.default_rng(self.cfg.seed)
         self._offset = 0.0
         self._aim = 0.0
+        self._pending: tuple[float, float] | None = None
 
     def reset(self, seed: int | None = None) -> None:
         """Forget the past (call at every episode start); ``seed`` reseeds the noise."""
         self._seen.clear()
         self._offset = 0.0
         self._aim = 0.0
+        self._pending: tuple[float, float] | None = None
         if seed is not None:
             self._rng = np.random.default_rng(seed)
 
@@ -207,14 +209,16 @@ class ScriptedDriver(HumanPolicy):
         obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
         obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
         c = self.cfg
-        if self._offset == 0.0 and self._clearance(0.0, obstacles, path, speed) >= QUICK_CLEAR_M:
+        idle = self._offset == 0.0 and self._pending is None
+        if idle and self._clearance(0.0, obstacles, path, speed) >= QUICK_CLEAR_M:
             return 0.0  # nothing comes near the route: no need to plan (most steps)
         p = Pursuit(c.lookahead_s, c.lookahead_min_m, AIM_RATE_MPS, self.dt, c.horizon_s, c.margin_m)
         drivable = obs["image"][-3] if self.obs_cfg is not None else None
         steer = math.radians(float(info.get("steer_deg", 0.0)))
         biased = _offset_path(path, c.bias_m) if c.bias_m else path
-        args = (drivable, self.obs_cfg, self.ego, p, RETURN_MARGIN_M)
-        return choose_target(biased, obstacles, speed, steer, self._aim, self._offset, *args)
+        args = (drivable, self.obs_cfg, self.ego, p, RETURN_MARGIN_M, self._pending)
+        target, self._pending = choose_target(biased, obstacles, speed, steer, self._aim, self._offset, *args)
+        return target
 
     def _clear(self, offset: float, obstacles: np.ndarray, path: np.ndarray, speed: float) -> bool:
         return self._clearance(offset, obstacles, path, speed) >= 0.0
