@@ -50,6 +50,11 @@ ONCOMING_D_M = 3.3
 """Where a vehicle beyond the end of the route ahead is predicted across the route (m, left positive): an oncoming
 one in the lane beside the ego's (lanes are 3.2-3.5 m), one going the same way in the ego's lane; the straight
 continuation of the route's end would put a car on a curve metres off its lane."""
+FLIP_COST = 1.0
+"""Price of a plan that swaps the side the driver is passing on (m of clearance): commit to a side."""
+PARKED_MARGIN_M = 0.3
+"""Clearance kept to parked cars (m): they do not move, and coastal's lay-bys put them 0.45 m beyond the margin
+kept to moving things, so that margin would make every plan unsafe beside them and hide the animal that matters."""
 ROAD_LEVEL = 40
 """Drivable-channel grey level below which a pixel is not road."""
 
@@ -172,9 +177,9 @@ def aim_schedules(
 
 
 def obstacle_tracks(
-    obstacles: np.ndarray, pts: np.ndarray, s_nodes: np.ndarray, times: np.ndarray, d_ego: float
-) -> list[tuple[np.ndarray, np.ndarray, float, float]]:
-    """Each obstacle's predicted route coordinates s, d (T,) and half extents along and across the route (m)."""
+    obstacles: np.ndarray, pts: np.ndarray, s_nodes: np.ndarray, times: np.ndarray, d_ego: float, speed: float
+) -> list[tuple[np.ndarray, np.ndarray, float, float, int]]:
+    """Each obstacle's predicted route coordinates s, d (T,), half extents along and across the route (m), kind."""
     seg = np.diff(pts, axis=0)
     tracks = []
     for ob in obstacles:
@@ -186,15 +191,15 @@ def obstacle_tracks(
             t = seg[k[0]] / max(float(np.hypot(*seg[k[0]])), 1e-9)
             v_s = float(ob[3] * t[0] + ob[4] * t[1]) if kind == 1 else 0.0
             if s_c[0] < -1.0 and abs(d_c[0] - d_ego) < 2.0:
-                continue  # a vehicle behind us in our lane brakes for us
+                v_s = min(v_s, speed)  # a vehicle behind us in our lane brakes for us, but stays there
             if kind == 1 and s_c[0] > s_nodes[-1]:  # beyond the route ahead: follows its lane, in its lane
                 v_s = math.copysign(math.hypot(ob[3], ob[4]), v_s)
                 d_c[0] = ONCOMING_D_M if v_s < 0 else 0.0
                 s_o, d_o = s_c[0] + v_s * times, np.full_like(times, d_c[0])
-                tracks.append((s_o, d_o, ob[5] / 2, ob[6] / 2))
+                tracks.append((s_o, d_o, ob[5] / 2, ob[6] / 2, kind))
                 continue
             s_o, d_o = s_c[0] + v_s * times, np.full_like(times, d_c[0])
-        tracks.append((s_o, d_o, max(ob[5], ob[6]) / 2, half_extent_across(ob)))
+        tracks.append((s_o, d_o, max(ob[5], ob[6]) / 2, half_extent_across(ob), kind))
     return tracks
 
 
@@ -207,8 +212,10 @@ def plan_gaps(
     ego: EgoConfig,
     margin: float,
     dt: float,
+    speed: float,
 ) -> np.ndarray:
-    """Smallest predicted clearance of each plan (N,) to every obstacle (m beyond ``margin``; negative = a hit)."""
+    """Smallest predicted clearance of each plan (N,) to every obstacle (m beyond ``margin``; negative = a hit);
+    ``speed`` is the ego's (m/s)."""
     n, horizon = xs.shape
     pts = with_origin(path)
     seg = np.diff(pts, axis=0)
@@ -221,9 +228,10 @@ def plan_gaps(
     across = 0.5 * (ego.length_m * np.abs(np.sin(psi)) + ego.width_m * np.abs(np.cos(psi)))
     _, d0, _ = frenet(np.zeros((1, 2)), pts, s_nodes)
     worst = np.full(n, np.inf)
-    for s_o, d_o, h_along, h_across in obstacle_tracks(obstacles, pts, s_nodes, times, float(d0[0])):
-        gap_s = np.abs(s_o[None] - s_e) - along - h_along - margin
-        gap_d = np.abs(d_o[None] - d_e) - across - h_across - margin
+    for s_o, d_o, h_along, h_across, kind in obstacle_tracks(obstacles, pts, s_nodes, times, float(d0[0]), speed):
+        m = min(margin, PARKED_MARGIN_M) if kind == 2 else margin
+        gap_s = np.abs(s_o[None] - s_e) - along - h_along - m
+        gap_d = np.abs(d_o[None] - d_e) - across - h_across - m
         worst = np.minimum(worst, np.maximum(gap_s, gap_d).min(axis=1))
     return worst
 
@@ -292,12 +300,12 @@ def choose_target(
     steps = max(1, int(round(p.horizon_s / p.dt)))
     aims, targets, delays = aim_schedules(aim, target, p, steps, pending)
     xs, ys, yaws = simulate(path, aims, speed, steer, ego, p)
-    gap = plan_gaps(xs, ys, yaws, obstacles, path, ego, p.margin_m, p.dt)
+    gap = plan_gaps(xs, ys, yaws, obstacles, path, ego, p.margin_m, p.dt, speed)
     road = road_ok(xs, ys, yaws, targets, path, drivable, cfg, ego)
     gap = np.where(road, gap, np.minimum(gap, OFFROAD_GAP_M))
     if gap[0] >= (0.0 if target == 0.0 else return_margin):  # plan 0: to the route, now
         return 0.0, None
-    cost = TARGET_COST * np.abs(targets) + CHANGE_COST * np.abs(targets - target)
+    cost = TARGET_COST * np.abs(targets) + CHANGE_COST * np.abs(targets - target) + FLIP_COST * (targets * target < 0)
     cost = cost - CLEARANCE_WEIGHT * np.minimum(gap, COMFORT_M)
     robust, safe, now = gap >= ROBUST_M, gap >= 0.0, delays <= 0.0
     if safe.any():  # the cheapest plan with room to spare for what the prediction gets wrong, else the cheapest safe

@@ -80,7 +80,9 @@ class DriverConfig:
     ``SHIFT_TIME_S``) or 'closed_loop' (plans predicted with its own pure pursuit and the env's bicycle model,
     :mod:`human_oracle.avoid`)."""
     horizon_s: float = 3.0
-    """How far ahead in time obstacles are predicted (s)."""
+    """How far ahead in time obstacles are predicted by the 'offsets' avoidance and its quick check (s)."""
+    plan_horizon_s: float = field(default=3.0, metadata={"omit_default": True})
+    """How far ahead the 'closed_loop' avoidance predicts its plans and its quick check looks (s)."""
     margin_m: float = 0.6
     """Clearance kept to obstacles, on top of half the widths (m)."""
     seed: int = 0
@@ -101,6 +103,7 @@ class DriverConfig:
         )
         check(self.lookahead_s > 0 and self.lookahead_min_m > 0, "driver look-ahead must be > 0")
         check(self.horizon_s > 0 and self.margin_m >= 0, "driver horizon must be > 0 and margin >= 0")
+        check(1.0 <= self.plan_horizon_s <= 6.0, "driver.plan_horizon_s must lie in [1, 6] s")
         check(abs(self.bias_m) <= 3.0, "driver.bias_m must lie in [-3, 3] m (a lane is about 3.5 m wide)")
         check(0.0 <= self.wrong_fraction <= 1.0, "driver.wrong_fraction must lie in [0, 1]")
 
@@ -210,9 +213,9 @@ class ScriptedDriver(HumanPolicy):
         obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
         c = self.cfg
         idle = self._offset == 0.0 and self._pending is None
-        if idle and self._clearance(0.0, obstacles, path, speed) >= QUICK_CLEAR_M:
+        if idle and self._clearance(0.0, obstacles, path, speed, c.plan_horizon_s) >= QUICK_CLEAR_M:
             return 0.0  # nothing comes near the route: no need to plan (most steps)
-        p = Pursuit(c.lookahead_s, c.lookahead_min_m, AIM_RATE_MPS, self.dt, c.horizon_s, c.margin_m)
+        p = Pursuit(c.lookahead_s, c.lookahead_min_m, AIM_RATE_MPS, self.dt, c.plan_horizon_s, c.margin_m)
         drivable = obs["image"][-3] if self.obs_cfg is not None else None
         steer = math.radians(float(info.get("steer_deg", 0.0)))
         biased = _offset_path(path, c.bias_m) if c.bias_m else path
@@ -223,7 +226,9 @@ class ScriptedDriver(HumanPolicy):
     def _clear(self, offset: float, obstacles: np.ndarray, path: np.ndarray, speed: float) -> bool:
         return self._clearance(offset, obstacles, path, speed) >= 0.0
 
-    def _clearance(self, offset: float, obstacles: np.ndarray, path: np.ndarray, speed: float) -> float:
+    def _clearance(
+        self, offset: float, obstacles: np.ndarray, path: np.ndarray, speed: float, horizon: float | None = None
+    ) -> float:
         """Smallest predicted clearance (m; negative = a collision) when aiming ``offset`` beside the route.
 
         Would the car, aiming ``offset`` metres beside the route, stay clear of every obstacle?
@@ -239,7 +244,7 @@ class ScriptedDriver(HumanPolicy):
         pts = with_origin(path)
         seg = np.diff(pts, axis=0)
         s_nodes = np.concatenate([[0.0], np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))])
-        times = np.arange(0.0, self.cfg.horizon_s + 1e-9, 0.2)
+        times = np.arange(0.0, (horizon or self.cfg.horizon_s) + 1e-9, 0.2)
         s0, d0, _ = frenet(np.zeros((1, 2)), pts, s_nodes)
         s_e = s0[0] + speed * times
         d_e = d0[0] + (offset - d0[0]) * np.minimum(1.0, times / SHIFT_TIME_S)
