@@ -52,6 +52,10 @@ one in the lane beside the ego's (lanes are 3.2-3.5 m), one going the same way i
 continuation of the route's end would put a car on a curve metres off its lane."""
 FLIP_COST = 1.0
 """Price of a plan that swaps the side the driver is passing on (m of clearance): commit to a side."""
+BEHIND_SAME_LANE_M = 1.0
+"""A vehicle behind the ego and this close to its line across the route follows it (keeps to its speed); one
+further across (the ego has moved out of its lane to pass something) keeps its own speed and may hit the ego when
+it moves back (m)."""
 PARKED_MARGIN_M = 0.3
 """Clearance kept to parked cars (m): they do not move, and coastal's lay-bys put them 0.45 m beyond the margin
 kept to moving things, so that margin would make every plan unsafe beside them and hide the animal that matters."""
@@ -190,8 +194,8 @@ def obstacle_tracks(
             s_c, d_c, k = frenet(ob[None, 0:2], pts, s_nodes, True)
             t = seg[k[0]] / max(float(np.hypot(*seg[k[0]])), 1e-9)
             v_s = float(ob[3] * t[0] + ob[4] * t[1]) if kind == 1 else 0.0
-            if s_c[0] < -1.0 and abs(d_c[0] - d_ego) < 2.0:
-                v_s = min(v_s, speed)  # a vehicle behind us in our lane brakes for us, but stays there
+            if s_c[0] < -1.0 and abs(d_c[0] - d_ego) < BEHIND_SAME_LANE_M:
+                v_s = min(v_s, speed)  # a vehicle right behind us brakes for us, but stays there
             if kind == 1 and s_c[0] > s_nodes[-1]:  # beyond the route ahead: follows its lane, in its lane
                 v_s = math.copysign(math.hypot(ob[3], ob[4]), v_s)
                 d_c[0] = ONCOMING_D_M if v_s < 0 else 0.0
