@@ -14,7 +14,9 @@ obstacles (``info['obstacles']``) and the drivable-area channel of the newest ra
   (:mod:`human_oracle.search`). Measured better on city nets and worse on mountain (docs/scenarios.md, section 6).
 * **Avoidance**: the driver predicts every obstacle at constant velocity over ``horizon_s`` and, if one would come
   within the car's corridor, shifts its aim sideways to the smallest lateral offset (from a fixed list) whose
-  corridor stays clear and on drivable ground; it returns to the route once clear.
+  corridor stays clear and on drivable ground; it returns to the route once clear (``avoid_model = 'offsets'``, the
+  default). ``avoid_model = 'closed_loop'`` instead predicts each plan with the driver's own pursuit and the env's
+  bicycle model (:mod:`human_oracle.avoid`); measured no better where it counts, so opt-in (docs/scenarios.md, 7).
 * **Imperfection**: ``reaction_delay_s`` (acts on what it saw that long ago), Gaussian ``steer_noise_deg`` on the
   angle, both scaled by ``1 - skill``; ``skill = 1`` is the best driver (no delay, no noise). Two more kinds of
   imperfect human (both off by default): ``bias_m`` (biased: it drives a constant lateral offset from the route,

@@ -7,10 +7,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from human_oracle.scripted import DriverConfig, ScriptedDriver
 from iddqn_sumo.config import EgoConfig, ObsConfig
 from iddqn_sumo.dynamics import EgoState, action_to_steer_deg, step
+from iddqn_sumo.errors import ConfigError
 from iddqn_sumo.geometry import boxes_overlap, world_to_local
 from iddqn_sumo.obstacles import KIND_ANIMAL, Obstacles, ego_table
 
@@ -72,3 +74,11 @@ def test_the_closed_loop_avoidance_passes_every_crossing_of_a_grid_that_the_old_
     old = [_drive("offsets", *g) == "success" for g in grid]
     new = [_drive("closed_loop", *g) == "success" for g in grid]
     assert all(n for o, n in zip(old, new, strict=True) if o) and sum(new) > sum(old), (old, new)
+
+
+def test_the_default_avoidance_is_unchanged_and_bad_values_are_rejected() -> None:
+    assert DriverConfig().avoid_model == "offsets"  # closed_loop is opt-in: measured worse on mountain (driver2 note)
+    with pytest.raises(ConfigError, match="driver.avoid_model='mpc': use 'offsets' or 'closed_loop'"):
+        DriverConfig(avoid_model="mpc")
+    with pytest.raises(ConfigError, match="plan_horizon_s"):
+        DriverConfig(plan_horizon_s=9.0)
