@@ -56,9 +56,6 @@ BEHIND_SAME_LANE_M = 1.0
 """A vehicle behind the ego and this close to its line across the route follows it (keeps to its speed); one
 further across (the ego has moved out of its lane to pass something) keeps its own speed and may hit the ego when
 it moves back (m)."""
-VEHICLE_SPREAD_MPS = 0.4
-"""Growth of the clearance kept across the route to a moving vehicle with the prediction time (m per s): a car on a
-bend beyond the route ahead or turning at a junction is predicted only roughly (coastal, dev seeds)."""
 PARKED_MARGIN_M = 0.3
 """Clearance kept to parked cars (m): they do not move, and coastal's lay-bys put them 0.45 m beyond the margin
 kept to moving things, so that margin would make every plan unsafe beside them and hide the animal that matters."""
@@ -237,9 +234,8 @@ def plan_gaps(
     worst = np.full(n, np.inf)
     for s_o, d_o, h_along, h_across, kind in obstacle_tracks(obstacles, pts, s_nodes, times, float(d0[0]), speed):
         m = min(margin, PARKED_MARGIN_M) if kind == 2 else margin
-        spread = VEHICLE_SPREAD_MPS * times if kind == 1 else 0.0  # where a car will be is less sure further out
         gap_s = np.abs(s_o[None] - s_e) - along - h_along - m
-        gap_d = np.abs(d_o[None] - d_e) - across - h_across - m - spread
+        gap_d = np.abs(d_o[None] - d_e) - across - h_across - m
         worst = np.minimum(worst, np.maximum(gap_s, gap_d).min(axis=1))
     return worst
 
