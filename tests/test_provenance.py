@@ -58,9 +58,14 @@ def test_sigterm_and_sighup_interrupt_a_command_like_ctrl_c(
         time.sleep(5)  # the handler raises KeyboardInterrupt here
         return 0
 
-    assert run_cli(argparse.ArgumentParser(prog="cmd"), command, []) == 130
-    assert capsys.readouterr().err.strip() == f"interrupted ({sig.name})"
-    assert signal.getsignal(sig) == signal.SIG_DFL  # restored afterwards
+    # from the default disposition: under nohup (SIGHUP ignored) the command rightly keeps running (next test)
+    old = signal.signal(sig, signal.SIG_DFL)
+    try:
+        assert run_cli(argparse.ArgumentParser(prog="cmd"), command, []) == 130
+        assert capsys.readouterr().err.strip() == f"interrupted ({sig.name})"
+        assert signal.getsignal(sig) == signal.SIG_DFL  # restored afterwards
+    finally:
+        signal.signal(sig, old)
 
 
 def test_an_ignored_sighup_stays_ignored() -> None:
