@@ -4,7 +4,8 @@
     python benchmarks/time_to_competence.py --from-run RUN      # the same analysis of an existing run folder
 
 Trains iDDQN (lambda_h decay, scripted interventions, defaults of the fast preset) and reports the first env step
-and wall time at which the mean return of the last ``--window`` training episodes reaches 500, or, honestly, the
+and wall time at which the mean return of the last ``--window`` training episodes without a human-driven step (as
+the learning curves count them) reaches 500, or, honestly, the
 best rolling mean it got to within the step and time budget, and the run's whole wall time and env steps/s (the
 issue 13 target: 100k fast steps in <= 12 minutes). The run folder is kept for inspection. ``--from-run`` reads
 the ``episodes.csv`` and ``timing.csv`` of a finished run (or of an exported study cell) instead of training: its
@@ -51,6 +52,11 @@ def report(run: Path, window: int) -> str:
     steps = int(last["env_step"])
     lines = [f"{steps} env steps in {total_s / 60:.1f} min wall ({steps / max(total_s, 1e-9):.1f} env steps/s), "
              f"to the end of the last finished episode ({run})"]  # fmt: skip
+    # as the learning curves do (analysis/curves.py): an episode in which the human drove any step is the human's
+    driven = [r for r in episodes if float(r.get("human_steps") or 0) > 0]
+    episodes = [r for r in episodes if float(r.get("human_steps") or 0) <= 0]
+    if driven:
+        lines.append(f"{len(driven)} episodes with human-driven steps left out of the rolling mean")
     returns = np.array([float(r["return"]) for r in episodes])
     if len(returns) < window:
         return "\n".join([*lines, f"only {len(returns)} episodes: no rolling mean of {window} yet"])

@@ -19,9 +19,10 @@ def _module():
     return mod
 
 
-def _write_run(d: Path, returns: list[float], step: int = 1000, s_per_step: float = 0.01) -> None:
+def _write_run(d: Path, returns: list[float], step: int = 1000, s_per_step: float = 0.01, human: int = -1) -> None:
     d.mkdir(parents=True)
-    rows = ["episode,env_step,return"] + [f"{i},{(i + 1) * step},{r}" for i, r in enumerate(returns)]
+    rows = ["episode,env_step,return,human_steps"]
+    rows += [f"{i},{(i + 1) * step},{r},{step if i == human else 0}" for i, r in enumerate(returns)]
     (d / "episodes.csv").write_text("\n".join(rows) + "\n")
     wall = ["episode,env_step,wall_s"] + [
         f"{i},{(i + 1) * step},{(i + 1) * step * s_per_step}" for i in range(len(returns))
@@ -42,6 +43,14 @@ def test_report_says_honestly_when_500_is_not_reached(tmp_path: Path) -> None:
     _write_run(tmp_path / "cell", [100.0, 450.0, 200.0])
     text = _module().report(tmp_path / "cell", window=2)
     assert "did not reach 500: best rolling mean 325.0 at env step 3000" in text
+
+
+def test_human_driven_episodes_do_not_count(tmp_path: Path) -> None:
+    # episode 1 (1000, the human driving) would make the first window (100 + 1000) / 2 = 550; without it: 200, 500
+    _write_run(tmp_path / "run", [100.0, 1000.0, 300.0, 700.0], human=1)
+    text = _module().report(tmp_path / "run", window=2)
+    assert "1 episodes with human-driven steps left out" in text
+    assert "reached a mean return of 500 (last 2 episodes) at env step 4000, after 0.7 min" in text
 
 
 def test_from_run_without_csvs_is_one_line_and_exit_2(tmp_path: Path) -> None:
