@@ -6,7 +6,7 @@ folder but only its small files::
 
     EXPORT/study.toml                          the study definition (an export holds one study, like an --out)
     EXPORT/cells/{cell}/cell.json, train.toml, epm.toml, complete.json, stages/*.json
-    EXPORT/cells/{cell}/run/{run}/config.toml, meta.json, metrics/*.csv,
+    EXPORT/cells/{cell}/run/{run}/config.toml, meta.json, metrics/**/*.csv (greedy_eval/ included),
                                   eval/**/*.csv|json (no videos), epm/report.json, epm/report.md
 
 Checkpoints, stores, TensorBoard events, logs, videos and EPM galleries stay in ``DIR``. Because the layout is the
@@ -23,12 +23,12 @@ import shutil
 from pathlib import Path
 
 from .errors import ConfigError
-from .runfiles import atomic_write_text
+from .runfiles import atomic_write_bytes, atomic_write_text
 
 CELL_FILES = ("cell.json", "train.toml", "epm.toml", "complete.json")
 """Files of ``cells/{cell}/`` that an export keeps (with ``stages/*.json``)."""
 RUN_FILES = ("config.toml", "meta.json", "epm/report.json", "epm/report.md")
-"""Files of the run folder that an export keeps (with ``metrics/*.csv`` and ``eval/**``'s tables)."""
+"""Files of the run folder that an export keeps (with ``metrics/**/*.csv`` and ``eval/**``'s tables)."""
 EVAL_SUFFIXES = (".csv", ".json")
 """What of ``eval/`` an export keeps: the per-episode tables and summaries (videos stay behind)."""
 
@@ -57,7 +57,7 @@ def small_files(cell_dir: Path) -> list[Path]:
     for run in runs:
         rel = run.relative_to(cell_dir)
         keep += [rel / n for n in RUN_FILES if (run / n).is_file()]
-        keep += sorted(p.relative_to(cell_dir) for p in (run / "metrics").glob("*.csv"))
+        keep += sorted(p.relative_to(cell_dir) for p in (run / "metrics").rglob("*.csv"))  # greedy_eval/ too
         evals = (run / "eval").rglob("*") if (run / "eval").is_dir() else []
         keep += sorted(p.relative_to(cell_dir) for p in evals
                        if p.is_file() and p.suffix in EVAL_SUFFIXES and "video" not in p.parts)  # fmt: skip
@@ -67,10 +67,17 @@ def small_files(cell_dir: Path) -> list[Path]:
 def export_cell(out: Path, export: Path, cell_id: str) -> Path:
     """Copy the small results of a complete cell of ``out`` into ``export/cells/{cell_id}/``; returns that folder.
 
-    An already exported cell is left as it is (a complete cell does not change)."""
+    An already exported cell is never rewritten (a complete cell does not change); small files it lacks (an export
+    written by an older version that kept fewer, e.g. without ``metrics/greedy_eval/``) are added when ``out``
+    still has the cell."""
     src = out / "cells" / cell_id
     dst = export / "cells" / cell_id
     if exported(export, cell_id):
+        if (src / "complete.json").is_file():
+            for rel in small_files(src):
+                if not (dst / rel).exists():
+                    (dst / rel).parent.mkdir(parents=True, exist_ok=True)
+                    atomic_write_bytes(dst / rel, (src / rel).read_bytes())
         return dst
     if not (src / "complete.json").is_file():
         raise ConfigError(f"cell {cell_id} is not complete in {out}; only complete cells are exported")

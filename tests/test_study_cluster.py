@@ -73,6 +73,7 @@ def _fake_complete_cell(out: Path, cell: str) -> Path:
         "train.toml": "seed = 0\n", "complete.json": "{}", "stages/train.json": "{}", "logs/train.log": "log",
         "run/residential__ddqn__0__x/config.toml": "seed = 0\n", "run/residential__ddqn__0__x/meta.json": "{}",
         "run/residential__ddqn__0__x/metrics/episodes.csv": "episode\n0\n",
+        "run/residential__ddqn__0__x/metrics/greedy_eval/step_00000100.csv": "return\n1\n",
         "run/residential__ddqn__0__x/metrics/.episodes.csv.abc.tmp": "half",
         "run/residential__ddqn__0__x/checkpoints/latest.pt": "big", "run/residential__ddqn__0__x/store/c0.npz": "big",
         "run/residential__ddqn__0__x/tb/events": "big",
@@ -97,14 +98,17 @@ def test_export_keeps_only_the_small_files(tmp_path: Path) -> None:
     got = sorted(str(p.relative_to(dst)) for p in dst.rglob("*") if p.is_file())
     run = "run/residential__ddqn__0__x"
     assert got == sorted(["cell.json", "train.toml", "complete.json", "stages/train.json", f"{run}/config.toml",
-                          f"{run}/meta.json", f"{run}/metrics/episodes.csv", f"{run}/eval/residential/episodes.csv",
+                          f"{run}/meta.json", f"{run}/metrics/episodes.csv",
+                          f"{run}/metrics/greedy_eval/step_00000100.csv", f"{run}/eval/residential/episodes.csv",
                           f"{run}/eval/residential/summary.json", f"{run}/eval/suite-g/suite.csv",
                           f"{run}/epm/report.json"])  # fmt: skip
     assert exported(export, "ddqn__s0") and not (export / ".partial").exists()
     assert len(small_files(out / "cells" / "ddqn__s0")) == len(got)
     (dst / "cell.json").write_text("kept")  # an exported cell is never rewritten
+    (dst / run / "metrics" / "greedy_eval" / "step_00000100.csv").unlink()  # as an older export kept no curve
     export_cell(out, export, "ddqn__s0")
     assert (dst / "cell.json").read_text() == "kept"
+    assert (dst / run / "metrics" / "greedy_eval" / "step_00000100.csv").read_text() == "return\n1\n"  # topped up
 
 
 def test_export_refuses_incomplete_cells_and_other_studies(tmp_path: Path) -> None:
