@@ -113,6 +113,7 @@ def power_table(
                 "id": c.id, "better": c.better, "worse": c.worse, "metric": m,
                 "sigma_seed": math.sqrt(sb2) if math.isfinite(sb2) else math.nan,
                 "sigma_episode": math.sqrt(sw2) if math.isfinite(sw2) else math.nan, "episodes_per_seed": n,
+                "sigma_seed_mean": sigma,
                 "paper_delta": paper_delta, "seeds_for_paper_delta": seeds_needed(paper_delta, sigma, alpha, target),
                 "pilot_delta": pilot_delta, "seeds_for_pilot_delta": seeds_needed(pilot_delta, sigma, alpha, target),
                 "variance_from": "pilot" if a and b else "pilot (pooled; a method not in the pilot)",

@@ -93,10 +93,6 @@ class SeedChoice:
     """Rows of the power table with less than the target power at ``seeds``, each with its ``power_at_choice``."""
 
 
-def _sigma(row: dict[str, Any]) -> float:
-    return math.sqrt(row["sigma_seed"] ** 2 + row["sigma_episode"] ** 2 / row["episodes_per_seed"])
-
-
 def choose_seeds(rows: list[dict[str, Any]], max_seeds: int, alpha: float = ALPHA, target: float = POWER) -> SeedChoice:
     """Apply the pre-registered rule to a power table (``analysis.power.power_table`` rows)."""
     if max_seeds < MIN_SEEDS:
@@ -110,7 +106,8 @@ def choose_seeds(rows: list[dict[str, Any]], max_seeds: int, alpha: float = ALPH
     seeds = max_seeds if asked is None else min(max(asked, MIN_SEEDS), max_seeds)
     under = []
     for r in rated:
-        p = power(r["paper_delta"], _sigma(r), seeds, alpha) if math.isfinite(_sigma(r)) else math.nan
+        sigma = r["sigma_seed_mean"]  # the standard deviation of one seed's mean, as power_table planned with
+        p = power(r["paper_delta"], sigma, seeds, alpha) if math.isfinite(sigma) else math.nan
         if not p >= target:
             under.append(r | {"power_at_choice": p})
     return SeedChoice(seeds, asked, asked is None or asked > max_seeds, tuple(under))

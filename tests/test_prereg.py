@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def _row(metric: str, delta: float, sigma_seed: float, better: str = "a", worse: str = "b") -> dict:
     sigma = math.sqrt(sigma_seed**2 + 100.0**2 / 50)
     return {"id": "C1", "better": better, "worse": worse, "metric": metric, "sigma_seed": sigma_seed,
-            "sigma_episode": 100.0, "episodes_per_seed": 50, "paper_delta": delta,
+            "sigma_episode": 100.0, "episodes_per_seed": 50, "sigma_seed_mean": sigma, "paper_delta": delta,
             "seeds_for_paper_delta": power.seeds_needed(delta, sigma), "pilot_delta": 0.0}  # fmt: skip
 
 
