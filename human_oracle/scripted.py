@@ -12,6 +12,11 @@ obstacles (``info['obstacles']``) and the drivable-area channel of the newest ra
 * **Search** (``control = 'search'``; issue 16): a short search over the env's actions with the env's bicycle model
   that keeps the car's outline on the drivable area it sees while following the aim path
   (:mod:`human_oracle.search`). Measured better on city nets and worse on mountain (docs/scenarios.md, section 6).
+* **Planned turns and avoidance** (``control = 'plan'``; issue 16): pure pursuit, except where a bend ahead is
+  tighter than the route sampler's quick check accepts or an obstacle comes near the route: there the driver runs the
+  route sampler's own feasibility search from the car's real state on the road map (``road``, e.g.
+  ``DrivingEnv.on_road``), with its body and the predicted obstacles checked, and steers the plan
+  (:mod:`human_oracle.turns`). Without a road map it steers as 'pursuit'.
 * **Avoidance**: the driver predicts every obstacle at constant velocity over ``horizon_s`` and, if one would come
   within the car's corridor, shifts its aim sideways to the smallest lateral offset (from a fixed list) whose
   corridor stays clear and on drivable ground; it returns to the route once clear (``avoid_model = 'offsets'``, the
@@ -36,10 +41,12 @@ import numpy as np
 
 from iddqn_sumo.config import EgoConfig, ObsConfig, check
 from iddqn_sumo.dynamics import steer_deg_to_action
+from iddqn_sumo.feasibility import OnRoad
 
 from .avoid import Pursuit, choose_target, frenet, half_extent_across, with_origin
 from .policy import HumanPolicy
 from .search import search_steer
+from .turns import TurnPlanner
 
 OFFSETS_M = (0.0, 1.2, -1.2, 2.4, -2.4, 3.4, -3.4)
 SHIFT_TIME_S = 1.2
@@ -49,6 +56,8 @@ AIM_RATE_MPS = 3.0
 """Fastest sideways motion of the pure-pursuit aim point when the chosen offset changes (m/s)."""
 QUICK_CLEAR_M = 1.0
 """Clearance of the route under the linear prediction above which the closed-loop avoidance does not plan (m)."""
+PLAN_THREAT_M = 0.5
+"""With ``control = 'plan'``: predicted clearance of the route below which the driver plans around obstacles (m)."""
 ROAD_MARGIN_M = 0.5
 """Road the avoidance wants beyond each side of the car when it shifts (m)."""
 """Time the car needs to move to a new lateral offset, in the avoidance's prediction (s)."""
@@ -66,9 +75,11 @@ class DriverConfig:
     steer_noise_deg: float = 6.0
     """Standard deviation of the steering noise at skill 0 (deg)."""
     control: str = field(default="pursuit", metadata={"omit_default": True})
-    """How it steers along its aim path: 'pursuit' (pure pursuit; cuts tight junction corners) or 'search' (a short
-    search over the actions with the env's bicycle model, :mod:`human_oracle.search`; issue 16: better on city nets,
-    worse on mountain, so not the default yet - docs/scenarios.md section 7)."""
+    """How it steers along its aim path: 'pursuit' (pure pursuit; cuts tight junction corners), 'plan' (pursuit, with
+    tight turns and obstacles planned by the feasibility search on the road map, :mod:`human_oracle.turns`; needs
+    the driver's ``road``) or 'search' (a short search over the actions with the env's bicycle model,
+    :mod:`human_oracle.search`). Issue 16, docs/scenarios.md section 7: 'plan' is opt-in until measured as the
+    default."""
     search_horizon_s: float = field(default=2.4, metadata={"omit_default": True})
     """How far ahead the search predicts each plan (s)."""
     lookahead_s: float = 0.7
@@ -97,7 +108,10 @@ class DriverConfig:
     def __post_init__(self) -> None:
         check(0.0 <= self.skill <= 1.0, "driver.skill must lie in [0, 1]")
         check(self.reaction_delay_s >= 0 and self.steer_noise_deg >= 0, "driver delay and noise must be >= 0")
-        check(self.control in ("search", "pursuit"), f"driver.control={self.control!r}: use 'search' or 'pursuit'")
+        check(
+            self.control in ("search", "pursuit", "plan"),
+            f"driver.control={self.control!r}: use 'pursuit', 'plan' or 'search'",
+        )
         check(1.2 <= self.search_horizon_s <= 4, "driver.search_horizon_s must lie in [1.2, 4] s")
         check(
             self.avoid_model in ("offsets", "closed_loop"),
@@ -119,9 +133,14 @@ class ScriptedDriver(HumanPolicy):
         ego: EgoConfig | None = None,
         obs: ObsConfig | None = None,
         step_length_s: float = 0.1,
+        road: OnRoad | None = None,
     ) -> None:
         self.cfg = config or DriverConfig()
         self.ego = ego or EgoConfig()
+        self.road = road
+        """The road map ``control = 'plan'`` plans tight turns on (world points -> on the road?), e.g.
+        ``DrivingEnv.on_road``; without one, 'plan' steers as 'pursuit'."""
+        self._turns = TurnPlanner(self.ego, step_length_s, road) if road is not None else None
         self.obs_cfg = obs
         self.dt = step_length_s
         delay_steps = int(round(self.cfg.reaction_delay_s * (1.0 - self.cfg.skill) / step_length_s))
@@ -137,6 +156,8 @@ class ScriptedDriver(HumanPolicy):
         self._offset = 0.0
         self._aim = 0.0
         self._pending: tuple[float, float] | None = None
+        if self._turns is not None:
+            self._turns.reset()
         if seed is not None:
             self._rng = np.random.default_rng(seed)
 
@@ -167,7 +188,16 @@ class ScriptedDriver(HumanPolicy):
         self._aim += float(np.clip(self._offset - self._aim, -step, step))
         aim = self._aim + self.cfg.bias_m
         aim_path = _offset_path(path, aim) if aim else path
-        if self.cfg.control == "pursuit":
+        if self.cfg.control == "plan" and self._turns is not None:
+            obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
+            obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
+            if not self.cfg.avoid:
+                obstacles = obstacles[:0]
+            threat = bool(len(obstacles)) and self._clearance(0.0, obstacles, path, speed) < PLAN_THREAT_M
+            planned = self._turns.steer_deg(path, info, obstacles, threat)
+            if planned is not None:
+                return planned
+        if self.cfg.control in ("pursuit", "plan"):
             return self._pure_pursuit(aim_path, speed)
         drivable = obs["image"][-3] if self.obs_cfg is not None else None
         steer_now = math.radians(float(info.get("steer_deg", 0.0)))

@@ -26,7 +26,7 @@ the simulation is closed and started again, so the next ``reset`` works; a fault
 and sets the same episode up again). ``info`` holds ``crashed``, ``crash_kind``, ``success``, ``reward_parts``,
 ``distance_to_route``, ``route_progress_m``, ``intervened`` and ``human_action`` (always False / -1 here:
 interventions are the training loop's business), and, for scripted humans, the route ahead and nearby obstacles in
-the ego frame.
+the ego frame (and ``on_road`` is their road map).
 
 Determinism: the same seed and the same actions give identical observations, rewards and infos (SUMO is seeded
 from the episode seed, and every random choice of the env comes from a generator seeded the same way).
@@ -257,8 +257,7 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
 
         The observation is a valid one: the ego at its new pose (the bicycle model already moved it), the obstacles
         as last seen, a newly rendered frame; reward 0. ``info['truncation_reason']`` is ``'sumo_error'`` and
-        ``info['sumo_error']`` the reason.
-        """
+        ``info['sumo_error']`` the reason."""
         self.sim.restart(self.ep.episode_seed)
         self.ep.steps += 1
         dist = self._update_route_index()
@@ -428,6 +427,10 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         animals = self.animals.boxes() if self.animals.items else np.zeros((0, 5))
         with contextlib.suppress(SumoFault):  # a broken SUMO is noticed (and restarted) by the next step
             self.sim.draw_objects({"parked": (self.ep.parked, GUI_PARKED_RGBA), "animal": (animals, GUI_ANIMAL_RGBA)})
+
+    def on_road(self, points: np.ndarray) -> np.ndarray:
+        """World points (N, 2) on the drivable area the crash test reads? (the road map of human_oracle.turns)"""
+        return self.scenario.is_drivable(points, self.cfg.crash.mask_m_per_px, self.cfg.crash.offroad_tolerance_m)
 
     def _crash_kind(self) -> str:
         """'' if no crash, else 'vehicle', 'parked_car', 'animal' or 'offroad' (in that order of precedence)."""

@@ -24,11 +24,12 @@ crash test's tolerance, while a junction's paved area is often wider.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from .config import EnvConfig
+from .config import EgoConfig, EnvConfig
 from .geometry import FloatArray, resample_polyline
 
 SMOOTH_M = 3.0
@@ -47,6 +48,9 @@ MAX_HEADING_ERROR_DEG = 80.0
 """A state whose heading is further than this from the path's has left it."""
 TRACK_LOOKAHEAD_M = (1.5, 2.5, 3.5, 5.0, 7.0)
 """Look-ahead distances of the quick pure-pursuit check (m)."""
+
+OnRoad = Callable[[np.ndarray], np.ndarray]
+"""World points (N, 2) -> bool (N,): does each lie on the drivable area?"""
 
 
 @dataclass(frozen=True)
@@ -76,6 +80,8 @@ class TurnLimits:
     slack_m: float
     """How far beyond the lane the car's centre of gravity may go besides the lane's free width (m): the crash
     test's off-road tolerance."""
+    car_length_m: float = 4.5
+    """Body length (m); the planner of :func:`plan_path` checks the body's outline."""
 
     @classmethod
     def from_config(cls, cfg: EnvConfig | None = None) -> TurnLimits:
@@ -86,7 +92,17 @@ class TurnLimits:
             wheelbase_m=e.wheelbase_m, rear_axle_to_cg_m=e.rear_axle_to_cg_m, max_steer_deg=e.max_steer_deg,
             n_actions=e.n_actions, steer_rate_deg_s=e.steer_rate_deg_s, speed_min_kmh=e.speed_min_kmh,
             speed_max_kmh=e.speed_max_kmh, speed_time_constant_s=e.speed_time_constant_s, dt_s=cfg.sim.step_length_s,
-            car_width_m=e.width_m, slack_m=cfg.crash.offroad_tolerance_m,
+            car_width_m=e.width_m, slack_m=cfg.crash.offroad_tolerance_m, car_length_m=e.length_m,
+        )  # fmt: skip
+
+    @classmethod
+    def from_ego(cls, ego: EgoConfig, dt_s: float, slack_m: float = 0.0) -> TurnLimits:
+        """The limits of a car config and env step (what a driver knows of its car)."""
+        return cls(
+            wheelbase_m=ego.wheelbase_m, rear_axle_to_cg_m=ego.rear_axle_to_cg_m, max_steer_deg=ego.max_steer_deg,
+            n_actions=ego.n_actions, steer_rate_deg_s=ego.steer_rate_deg_s, speed_min_kmh=ego.speed_min_kmh,
+            speed_max_kmh=ego.speed_max_kmh, speed_time_constant_s=ego.speed_time_constant_s, dt_s=dt_s,
+            car_width_m=ego.width_m, slack_m=slack_m, car_length_m=ego.length_m,
         )  # fmt: skip
 
     @property
@@ -194,48 +210,154 @@ def _track(p: FloatArray, lateral_m: float, lim: TurnLimits) -> bool:
 
 def _search(p: FloatArray, lateral_m: float, lim: TurnLimits) -> bool:
     """The breadth-first search of :func:`path_feasible` on a path resampled every :data:`STEP_M`."""
+    _, head = _frame(p)
+    start = (p[0, 0], p[0, 1], head[0], lim.speed_min_kmh / 3.6, 0.0)
+    return _bfs(p, start, lateral_m, lim, None, plan=False)[0]
+
+
+@dataclass(frozen=True)
+class MovingDiscs:
+    """Obstacles for :func:`plan_path` as discs on predicted tracks (world frame)."""
+
+    track: np.ndarray
+    """Centres at each env step of the plan from its start, (T + 1, M, 2) (m); the last row holds beyond T."""
+    radius: np.ndarray
+    """Radii, clearance included (M,) (m)."""
+
+
+OBSTACLE_HORIZON_S = 3.0
+"""Obstacles are checked over this much of a plan; constant velocity predicts no further (s)."""
+CAR_DISCS = 5
+"""The car's body is covered by this many discs along its axis when checked against obstacles."""
+
+
+def plan_path(
+    path: FloatArray,
+    start: tuple[float, float, float, float, float],
+    lim: TurnLimits,
+    on_road: OnRoad,
+    lateral_m: float = 3.5,
+    obstacles: MovingDiscs | None = None,
+    max_states: int = 300,
+) -> np.ndarray | None:
+    """Steering commands (rad, one per env step) that take the car from ``start`` = (x, y, yaw, speed, wheel angle)
+    to the end of ``path`` (world frame) with its body on the road (``on_road``) and its centre of gravity within
+    ``lateral_m`` of the path, or None where the search finds none. Each command is one of the env's discrete
+    actions' angles, so an env driven with them follows the search's prediction exactly (same motion model)."""
+    p = resample_polyline(np.asarray(path, dtype=np.float64), STEP_M)
+    if len(p) < 2:
+        return None
+    body = _BodyCheck(on_road, lim, obstacles)
+    reached, plan = _bfs(p, start, lateral_m, lim, body, plan=True, max_states=max_states)
+    return plan if reached else None
+
+
+class _BodyCheck:
+    """Are the corners and side middles of the car's body on the road at these poses, and (given obstacles) is
+    the body clear of them at this time?"""
+
+    def __init__(self, on_road: OnRoad, lim: TurnLimits, obstacles: MovingDiscs | None = None) -> None:
+        self.on_road = on_road
+        hl, hw = lim.car_length_m / 2, lim.car_width_m / 2
+        self.local = np.array([[hl, hw], [hl, -hw], [-hl, -hw], [-hl, hw], [hl, 0.0], [0.0, hw], [0.0, -hw]])
+        self.obstacles = obstacles if obstacles is not None and obstacles.track.shape[1] else None
+        seg = lim.car_length_m / CAR_DISCS
+        self.disc_x = -hl + seg * (0.5 + np.arange(CAR_DISCS))
+        self.disc_r = math.hypot(seg / 2, hw)
+        self.dt = lim.dt_s
+
+    def __call__(self, x: np.ndarray, y: np.ndarray, yaw: np.ndarray, step: int = 0) -> np.ndarray:
+        c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+        px = x[:, None] + self.local[:, 0] * c - self.local[:, 1] * s
+        py = y[:, None] + self.local[:, 0] * s + self.local[:, 1] * c
+        ok = np.asarray(self.on_road(np.stack([px.ravel(), py.ravel()], axis=1)), dtype=bool).reshape(px.shape)
+        ok = ok.all(axis=1)
+        ob = self.obstacles
+        if ob is not None and ok.any() and step * self.dt <= OBSTACLE_HORIZON_S:
+            centre = ob.track[min(step, len(ob.track) - 1)]  # (M, 2) at this step's time
+            cx = (x[:, None] + self.disc_x * c)[:, :, None]
+            cy = (y[:, None] + self.disc_x * s)[:, :, None]
+            gap = np.hypot(cx - centre[None, None, :, 0], cy - centre[None, None, :, 1]) - ob.radius - self.disc_r
+            ok &= (gap >= 0).reshape(len(x), -1).all(axis=1)
+        return ok
+
+
+def _bfs(
+    p: FloatArray,
+    start: tuple[float, float, float, float, float],
+    lateral_m: float,
+    lim: TurnLimits,
+    body: _BodyCheck | None,
+    plan: bool,
+    max_states: int = MAX_STATES,
+) -> tuple[bool, np.ndarray | None]:
+    """Breadth-first search over the env's actions along ``p`` from the state ``start``: (reached the end, the
+    commands of the state that did, when ``plan``)."""
     tang, head = _frame(p)
     n = len(p)
     step_deg = 2 * lim.max_steer_deg / (lim.n_actions - 1)
     cmds = np.radians(-lim.max_steer_deg + step_deg * np.arange(lim.n_actions))
-    x, y, yaw = np.array([p[0, 0]]), np.array([p[0, 1]]), np.array([head[0]])
-    v, steer, idx = np.array([lim.speed_min_kmh / 3.6]), np.zeros(1), np.zeros(1, dtype=np.int64)
+    x, y, yaw, v, steer = (np.array([float(a)]) for a in start)
+    idx = _nearest(p, x, y, np.zeros(1, dtype=np.int64), n + 2)
     reach = int(math.ceil(lim.speed_max_kmh / 3.6 * lim.dt_s / STEP_M)) + 3
     max_steps = int(2 * n * STEP_M / (lim.speed_min_kmh / 3.6 * lim.dt_s)) + 20
-    for _ in range(max_steps):
-        rep, c = _distinct_commands(steer, cmds, lim)
+    parents: list[tuple[np.ndarray, np.ndarray]] = []  # per step: (parent state index, command) of each kept state
+    for t in range(max_steps):
+        rep, c, raw = _distinct_commands(steer, cmds, lim)
         x2, y2, yaw2, v2, st2 = step_many(x[rep], y[rep], yaw[rep], v[rep], steer[rep], c, lim)
         near = _nearest(p, x2, y2, idx[rep], reach)
         lat = (x2 - p[near, 0]) * -tang[near, 1] + (y2 - p[near, 1]) * tang[near, 0]
         herr = yaw2 - head[near]
         herr = (herr + math.pi) % (2 * math.pi) - math.pi
         ok = (np.abs(lat) <= lateral_m) & (np.abs(herr) <= math.radians(MAX_HEADING_ERROR_DEG))
+        if body is not None and ok.any():
+            ok[ok] &= body(x2[ok], y2[ok], yaw2[ok], t + 1)
         if not ok.any():
-            return False
-        if (near[ok] >= n - 1).any():
-            return True
-        x, y, yaw, v, steer, idx, lat, herr = (a[ok] for a in (x2, y2, yaw2, v2, st2, near, lat, herr))
+            return False, None
+        done = ok & (near >= n - 1)
+        if done.any():
+            if not plan:
+                return True, None
+            k = int(np.flatnonzero(done)[np.argmin(np.abs(lat[done]))])
+            return True, _unwind(parents, int(rep[k]), float(raw[k]))
+        keep_ok = np.flatnonzero(ok)
+        x, y, yaw, v, steer, idx, lat, herr = (a[keep_ok] for a in (x2, y2, yaw2, v2, st2, near, lat, herr))
         cell = _cell_key(lat, herr, steer, idx, step_deg)
         order = np.lexsort((np.abs(lat), -idx))
         _, first = np.unique(cell[order], return_index=True)
-        keep = order[np.sort(first)][:MAX_STATES]
+        keep = order[np.sort(first)][:max_states]
+        if plan:
+            parents.append((rep[keep_ok[keep]], raw[keep_ok[keep]]))
         x, y, yaw, v, steer, idx = x[keep], y[keep], yaw[keep], v[keep], steer[keep], idx[keep]
-    return False
+    return False, None
 
 
-def _distinct_commands(steer: np.ndarray, cmds: np.ndarray, lim: TurnLimits) -> tuple[np.ndarray, np.ndarray]:
-    """(state index, command) pairs that give distinct wheel angles: under the rate limit every command beyond
-    the reachable range gives the same angle as the range's end, so those are tried once."""
+def _unwind(parents: list[tuple[np.ndarray, np.ndarray]], parent: int, last: float) -> np.ndarray:
+    """The commands from the start to a final state whose parent is ``parent`` and last command ``last``."""
+    out = [last]
+    for rep, raw in reversed(parents):
+        out.append(float(raw[parent]))
+        parent = int(rep[parent])
+    return np.array(out[::-1])
+
+
+def _distinct_commands(
+    steer: np.ndarray, cmds: np.ndarray, lim: TurnLimits
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(state index, wheel angle reached, action angle commanded) for the commands that give distinct wheel
+    angles: under the rate limit every command beyond the reachable range gives the same angle as the range's
+    end, so those are tried once (with one of the action angles that reach it)."""
     k = len(steer)
     rep = np.repeat(np.arange(k), len(cmds))
-    c = np.tile(cmds, k)
+    raw = np.tile(cmds, k)
+    c = raw
     if lim.steer_rate_deg_s > 0:
         dmax = np.radians(lim.steer_rate_deg_s) * lim.dt_s
-        c = np.clip(c, steer[rep] - dmax, steer[rep] + dmax)
+        c = np.clip(raw, steer[rep] - dmax, steer[rep] + dmax)
         key = rep * 100_000 + np.round(np.degrees(c) * 100).astype(np.int64) + 50_000
         _, first = np.unique(key, return_index=True)
-        rep, c = rep[first], c[first]
-    return rep, c
+        rep, c, raw = rep[first], c[first], raw[first]
+    return rep, c, raw
 
 
 def _cell_key(lat: np.ndarray, herr: np.ndarray, steer: np.ndarray, idx: np.ndarray, step_deg: float) -> np.ndarray:

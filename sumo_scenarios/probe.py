@@ -49,6 +49,7 @@ def run_probe(env: Any, probe: Probe, seeds: Sequence[int], control: str = "purs
         ego=env.cfg.ego,
         obs=env.cfg.obs,
         step_length_s=env.cfg.sim.step_length_s,
+        road=env.on_road,
     )
     outcomes: list[str] = []
     returns: list[float] = []
@@ -121,7 +122,7 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--probes", default=",".join(p.name for p in PROBES), help="comma-separated probe names")
     p.add_argument("--seed-base", type=int, default=PROBE_SEED_BASE, help="seed of the first episode (default 0)")
     p.add_argument("--out", type=Path, help="also write the rows as JSON to this file")
-    p.add_argument("--control", choices=("pursuit", "search"), default="pursuit", help="the driver's steering")
+    p.add_argument("--control", choices=("pursuit", "plan", "search"), default="pursuit", help="the driver's steering")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -123,5 +123,5 @@ def test_reaction_delay_and_noise_scale_with_skill() -> None:
 def test_bad_driver_config() -> None:
     with pytest.raises(ConfigError, match="skill"):
         DriverConfig(skill=1.5)
-    with pytest.raises(ConfigError, match="driver.control='mpc': use 'search' or 'pursuit'"):
+    with pytest.raises(ConfigError, match="driver.control='mpc': use 'pursuit', 'plan' or 'search'"):
         DriverConfig(control="mpc")

@@ -108,7 +108,8 @@ def collect(args: argparse.Namespace) -> int:
     env = DrivingEnv(scenario, config=tcfg.env)
     c, h, w = 3, tcfg.env.obs.height_px, tcfg.env.obs.width_px
     writer = StoreWriter(out, (c, h, w), tcfg.store_chunk)
-    driver = ScriptedDriver(tcfg.driver, ego=tcfg.env.ego, obs=tcfg.env.obs, step_length_s=tcfg.env.sim.step_length_s)
+    driver = ScriptedDriver(tcfg.driver, ego=tcfg.env.ego, obs=tcfg.env.obs, step_length_s=tcfg.env.sim.step_length_s,
+                            road=env.on_road)  # fmt: skip
     try:
         rates = run_collect(env, driver, _agent(args.run, tcfg, args.seed), tcfg.env.ego.n_actions, writer, out, ccfg,
                             progress=not args.no_progress, scenario=scenario)  # fmt: skip

@@ -1,0 +1,175 @@
+"""Tight turns and obstacles planned on the road map (``DriverConfig.control = 'plan'``; issue 16).
+
+A car that cannot go below 32 km/h takes a 90-degree city corner only on a line a human finds by looking at the
+kerbs: wide before the turn, full lock at the right moment, wide after it. Pure pursuit on the lane centre cuts the
+inside. So when the route ahead has a bend tighter than :data:`TRIGGER_SHARE` of the car's turning circle, or an
+obstacle comes near the route, this planner runs *the search the route sampler uses to decide that the car can take
+a turn* (:func:`iddqn_sumo.feasibility.plan_path`: breadth-first over the env's actions with the env's motion
+model) from the car's real state, with the car's body checked against the road map and against the obstacles on
+their predicted tracks (:func:`_discs`), and the driver steers the plan's commands for :data:`EXECUTE_S`, then looks
+again (and keeps planning until the car is lined up with the route). The motion model is the env's, so the car
+follows a plan exactly unless something else (noise, a reaction delay, an obstacle that moves otherwise than
+predicted) disturbs it. Where no plan reaches the end of the route ahead, and everywhere else, the driver steers by
+pure pursuit with its usual avoidance.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from typing import Any
+
+import numpy as np
+
+from iddqn_sumo.config import EgoConfig
+from iddqn_sumo.feasibility import (
+    OBSTACLE_HORIZON_S,
+    MovingDiscs,
+    OnRoad,
+    TurnLimits,
+    plan_path,
+    smoothed_curvature,
+)
+
+TRIGGER_M = 25.0
+"""A bend within this much route ahead triggers a plan (m)."""
+TRIGGER_SHARE = 0.3
+"""A bend triggers a plan when its curvature (smoothed as the feasibility check smooths it) exceeds this share of
+the car's largest (R < 15 m at the default car): pure pursuit's 0.7 s look-ahead leaves a 3.2 m lane already in
+R 10 m bends."""
+ALIGNED_RAD = math.radians(8.0)
+ALIGNED_M = 0.5
+"""After a plan the driver plans again until the car is lined up with the route again: heading error below
+ALIGNED_RAD (rad) and lateral error below ALIGNED_M (m); pursuit from a skewed exit leaves a 3.2 m lane."""
+EXECUTE_S = 1.5
+"""How long the driver follows a plan before it plans again (s)."""
+
+
+class TurnPlanner:
+    """Plans and replays the steering through tight turns for one car."""
+
+    def __init__(self, ego: EgoConfig, dt: float, road: OnRoad) -> None:
+        self.limits = TurnLimits.from_ego(ego, dt)
+        self.road = road
+        self.dt = dt
+        self._plan: deque[float] = deque()
+        self._after_plan = False
+        self._horizon = int(round(OBSTACLE_HORIZON_S / dt))
+
+    def reset(self) -> None:
+        self._plan.clear()
+        self._after_plan = False
+
+    def steer_deg(
+        self, route_ahead: np.ndarray, info: dict[str, Any], obstacles: np.ndarray, threat: bool
+    ) -> float | None:
+        """The planned command now (deg), or None where neither a tight turn nor a ``threat`` (an obstacle the
+        route does not clear) is ahead, or no plan reaches the end of the route ahead."""
+        if self._plan:
+            return self._plan.popleft()
+        near = route_ahead[route_ahead[:, 0] < TRIGGER_M]
+        tight = len(near) >= 2 and float(smoothed_curvature(near).max(initial=0.0)) > (
+            TRIGGER_SHARE * self.limits.max_curvature
+        )
+        lined_up = abs(float(info.get("heading_error_rad", 0.0))) < ALIGNED_RAD and (
+            abs(float(info.get("lateral_error_m", 0.0))) < ALIGNED_M
+        )
+        if not (tight or threat or (self._after_plan and not lined_up)):
+            self._after_plan = False
+            return None
+        x, y, yaw = (float(v) for v in info["ego_pose"])
+        c, s = math.cos(yaw), math.sin(yaw)
+        local = np.vstack([[0.0, 0.0], route_ahead])
+        world = np.stack([x + local[:, 0] * c - local[:, 1] * s, y + local[:, 0] * s + local[:, 1] * c], axis=1)
+        start = (x, y, yaw, float(info["speed_kmh"]) / 3.6, math.radians(float(info["steer_deg"])))
+        self._after_plan = True
+        plan = None
+        for scale in MARGIN_SCALES if len(obstacles) else (0.0,):
+            discs = _discs(obstacles, route_ahead, x, y, c, s, self._horizon, self.dt, scale)
+            plan = plan_path(world, start, self.limits, self.road, obstacles=discs)
+            if plan is not None:
+                break
+        if plan is None:
+            return None
+        steps = max(1, int(round(EXECUTE_S / self.dt)))
+        self._plan.extend(math.degrees(float(a)) for a in plan[:steps])
+        return self._plan.popleft()
+
+
+MARGIN_M = {1: 0.3, 2: 0.2, 3: 0.3}
+"""Clearance kept to vehicles, parked cars and animals by kind, on top of the discs (m)."""
+
+
+MARGIN_SCALES = (1.0, 0.0)
+"""Where no plan keeps the full :data:`MARGIN_M`, the driver tries these fractions of it, in order."""
+
+
+def _discs(
+    obstacles: np.ndarray,
+    route: np.ndarray,
+    x: float,
+    y: float,
+    c: float,
+    s: float,
+    steps: int,
+    dt: float,
+    scale: float = 1.0,
+) -> MovingDiscs | None:
+    """The obstacles of ``info['obstacles']`` (ego frame) as world-frame discs on predicted tracks over ``steps``:
+    three along a vehicle or parked car, one for an animal. Animals walk straight at constant velocity (as they do),
+    parked cars stand; a vehicle moving along the route (its heading within 45 degrees of the route's, either way)
+    keeps its distance beside it and its speed along it, so it follows the road's bends; other vehicles go
+    straight. Vehicles right behind the car in its lane are left out (they follow it). ``route``: the route
+    ahead in the ego frame, from the car."""
+    rows = [o for o in obstacles if o[7] > 0 and not (o[7] == 1 and o[0] < -2.0 and abs(o[1]) < 2.0)]
+    if not rows:
+        return None
+    times = dt * np.arange(steps + 1)
+    track, rad = [], []
+    guide = _extend(route)
+    seg = np.diff(guide, axis=0)
+    s_nodes = np.concatenate([[0.0], np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))])
+    for o in rows:
+        ox, oy, oyaw, vx, vy, length, width, kind = (float(v) for v in o)
+        n = 1 if kind == 3 else 3
+        part = length / n
+        r = math.hypot(part / 2, width / 2) + scale * MARGIN_M[int(kind)]
+        for k in range(n):
+            along = -length / 2 + part * (k + 0.5)
+            px, py = ox + along * math.cos(oyaw), oy + along * math.sin(oyaw)
+            local = _predict(px, py, oyaw, vx, vy, int(kind), times, guide, seg, s_nodes)
+            track.append(np.stack([x + local[:, 0] * c - local[:, 1] * s, y + local[:, 0] * s + local[:, 1] * c], 1))
+            rad.append(r)
+    return MovingDiscs(np.stack(track, axis=1), np.array(rad))
+
+
+def _extend(route: np.ndarray) -> np.ndarray:
+    """The route ahead with 40 m more behind the car and ahead of its end, straight on (ego frame)."""
+    pts = np.vstack([[0.0, 0.0], route])
+    back = pts[0] - (pts[1] - pts[0]) / max(float(np.hypot(*(pts[1] - pts[0]))), 1e-9) * 40.0
+    d = pts[-1] - pts[-2]
+    front = pts[-1] + d / max(float(np.hypot(*d)), 1e-9) * 40.0
+    return np.vstack([back, pts, front])
+
+
+def _predict(px, py, oyaw, vx, vy, kind, times, guide, seg, s_nodes):  # noqa: ANN001, ANN202
+    """Ego-frame track (T + 1, 2) of one obstacle point (see :func:`_discs`)."""
+    if kind == 2:
+        return np.tile([px, py], (len(times), 1))
+    if kind == 1:
+        a, ab = guide[:-1], seg
+        l2 = np.maximum((ab**2).sum(1), 1e-12)
+        u = np.clip(((px - a[:, 0]) * ab[:, 0] + (py - a[:, 1]) * ab[:, 1]) / l2, 0, 1)
+        d2 = (px - a[:, 0] - u * ab[:, 0]) ** 2 + (py - a[:, 1] - u * ab[:, 1]) ** 2
+        k = int(np.argmin(d2))
+        t = ab[k] / math.sqrt(l2[k])
+        heading = math.cos(oyaw - math.atan2(t[1], t[0]))
+        if abs(heading) > math.cos(math.radians(45)) and d2[k] < 6.0**2:
+            s0 = s_nodes[k] + u[k] * math.sqrt(l2[k])
+            lat = (px - a[k, 0] - u[k] * ab[k, 0]) * -t[1] + (py - a[k, 1] - u[k] * ab[k, 1]) * t[0]
+            sq = np.clip(s0 + (vx * t[0] + vy * t[1]) * times, 0.0, s_nodes[-1])
+            gx, gy = np.interp(sq, s_nodes, guide[:, 0]), np.interp(sq, s_nodes, guide[:, 1])
+            j = np.clip(np.searchsorted(s_nodes, sq) - 1, 0, len(seg) - 1)
+            tn = seg[j] / np.maximum(np.hypot(seg[j, 0], seg[j, 1]), 1e-9)[:, None]
+            return np.stack([gx - lat * tn[:, 1], gy + lat * tn[:, 0]], axis=1)
+    return np.stack([px + vx * times, py + vy * times], axis=1)

@@ -1,0 +1,59 @@
+"""Issue 16: the planned turns of ``driver.control = 'plan'`` on a real-style city net, in the CI tier.
+
+The grid quarter of ``sumo_scenarios/citynets.py`` has sharp 90-degree corners between 3.2 m lanes. With traffic,
+parked cars and animals switched off only the steering decides an episode: the default pure pursuit cuts the
+inside of the corners and leaves the road, the planner (the route sampler's feasibility search run from the car's
+state on the road map) keeps the car's body on it. The full probes with traffic are in docs/scenarios.md section 7
+and tests/test_citynet_driver.py (slow)."""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from tests.helpers import built_citynets
+
+pytestmark = pytest.mark.sumo
+
+SEEDS = range(4)
+
+
+@pytest.fixture(scope="module")
+def grid(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return built_citynets(tmp_path_factory)["grid_quarter"]
+
+
+def _outcomes(net: Path, control: str) -> Counter[str]:
+    from human_oracle.scripted import DriverConfig, ScriptedDriver
+    from iddqn_sumo.config import AnimalConfig, EnvConfig, TrafficConfig
+    from iddqn_sumo.env import DrivingEnv
+
+    base = EnvConfig.preset("fast")
+    cfg = replace(base, traffic=replace(TrafficConfig(), n_vehicles=0, parked_cars=False),
+                  animals=replace(AnimalConfig(), rate_scale=0.0))  # fmt: skip
+    env = DrivingEnv(str(net), config=cfg)
+    try:
+        driver = ScriptedDriver(DriverConfig(control=control), ego=cfg.ego, obs=cfg.obs, road=env.on_road)
+        out: Counter[str] = Counter()
+        for seed in SEEDS:
+            obs, info = env.reset(seed=seed)
+            driver.reset(seed=seed)
+            while True:
+                obs, _, term, trunc, info = env.step(driver.act(obs, info))
+                if term or trunc:
+                    break
+            out["success" if info["success"] else (info["crash_kind"] or info["truncation_reason"])] += 1
+        return out
+    finally:
+        env.close()
+
+
+def test_planned_turns_keep_the_car_on_the_road_where_pursuit_leaves_it(grid: Path) -> None:
+    pursuit = _outcomes(grid, "pursuit")
+    plan = _outcomes(grid, "plan")
+    assert pursuit["offroad"] >= len(SEEDS) // 2, f"the corners should defeat pure pursuit: {pursuit}"
+    assert plan["offroad"] == 0, f"planned turns left the road: {plan}"
+    assert plan["success"] == len(SEEDS), plan
