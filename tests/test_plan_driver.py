@@ -57,3 +57,14 @@ def test_planned_turns_keep_the_car_on_the_road_where_pursuit_leaves_it(grid: Pa
     assert pursuit["offroad"] >= len(SEEDS) // 2, f"the corners should defeat pure pursuit: {pursuit}"
     assert plan["offroad"] == 0, f"planned turns left the road: {plan}"
     assert plan["success"] == len(SEEDS), plan
+
+
+def test_the_diagnosis_finds_the_way_the_pursuit_missed(grid: Path) -> None:
+    """``python -m sumo_scenarios.driver_diagnosis``: on dev seed 1000 the pursuit leaves the road at a corner, and
+    the feasibility search from the car's state 1 s before the crash still finds a way through."""
+    from sumo_scenarios.driver_diagnosis import diagnose
+
+    (row,) = diagnose(str(grid), "pursuit", range(1000, 1001))
+    assert row["outcome"] == "offroad", row
+    assert row["way_1s_before"]["within_3.5m"], row
+    assert abs(row["route_turn_deg_around_crash"]) > 60, row

@@ -1,0 +1,93 @@
+"""Was an off-road crash of the scripted driver avoidable? (issue 16; docs/scenarios.md, section 7)
+
+    python -m sumo_scenarios.driver_diagnosis NET [--control pursuit] [--episodes 10] [--seed-base 1000]
+
+Drives seeded skill-1 episodes with the scripted driver and, for every off-road crash, asks the route sampler's
+feasibility search (:func:`iddqn_sumo.feasibility.plan_path`, the car's body checked on the crash test's own mask)
+whether a way along the next 45 m of route still existed from the car's real state 1, 2 and 3 s before the crash,
+once with the centre of gravity kept within 3.5 m of the route (about a lane over) and once within the lane's own
+0.7 m. "Yes" from 1 s before means the turn was drivable and the steering is at fault; "no" from 3 s before means the
+car was doomed earlier or the turn is too tight. One JSON line per episode; use dev seeds, not the report seeds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections import deque
+from typing import Any
+
+LOOK_BACK_S = (1.0, 2.0, 3.0)
+"""Seconds before the crash from which the search starts."""
+AHEAD_M = 45.0
+"""Route searched ahead of the car's place at that time (m)."""
+
+
+def diagnose(net: str, control: str, seeds: range, preset: str = "fast") -> list[dict[str, Any]]:
+    """One row per episode: its outcome and, for off-road crashes, whether a way existed from each look-back."""
+    from human_oracle.scripted import DriverConfig, ScriptedDriver
+    from iddqn_sumo.env import DrivingEnv
+    from iddqn_sumo.feasibility import TurnLimits, plan_path
+    from iddqn_sumo.scenario import WAYPOINT_SPACING_M
+
+    env = DrivingEnv(net, preset=preset)
+    lim = TurnLimits.from_config(env.cfg)
+    dt = env.cfg.sim.step_length_s
+    driver = ScriptedDriver(DriverConfig(control=control), ego=env.cfg.ego, obs=env.cfg.obs, step_length_s=dt,
+                            road=env.on_road)  # fmt: skip
+    rows = []
+    try:
+        for seed in seeds:
+            obs, info = env.reset(seed=seed)
+            driver.reset(seed=seed)
+            past: deque[tuple[tuple[float, ...], int]] = deque(maxlen=int(round(max(LOOK_BACK_S) / dt)) + 1)
+            while True:
+                e = env.ep.ego
+                past.append(((e.x, e.y, e.yaw, e.speed, e.steer), env.ep.route_index))
+                obs, _, term, trunc, info = env.step(driver.act(obs, info))
+                if term or trunc:
+                    break
+            row: dict[str, Any] = {"seed": seed, "outcome": "success" if info["success"] else
+                                   (info["crash_kind"] or info["truncation_reason"])}  # fmt: skip
+            if row["outcome"] == "offroad":
+                waypoints = env.ep.route.waypoints
+                for back in LOOK_BACK_S:
+                    k = int(round(back / dt))
+                    if len(past) < k:
+                        continue
+                    state, index = past[-k]
+                    path = waypoints[max(index - 4, 0) : index + int(AHEAD_M / WAYPOINT_SPACING_M)]
+                    row[f"way_{back:g}s_before"] = {
+                        f"within_{lateral:g}m": plan_path(path, state, lim, env.on_road, lateral_m=lateral) is not None
+                        for lateral in (3.5, lim.corridor_m(3.2))
+                    }
+                t = env.ep.route.tangents
+                i = env.ep.route_index
+                a, b = t[max(i - 60, 0)], t[min(i + 60, len(t) - 1)]
+                turn = math.degrees(math.atan2(b[1], b[0]) - math.atan2(a[1], a[0]))
+                row["route_turn_deg_around_crash"] = round(float((turn + 180) % 360 - 180))
+            rows.append(row)
+    finally:
+        env.close()
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m sumo_scenarios.driver_diagnosis", description=__doc__.split("\n")[0])
+    p.add_argument("net", help="scenario name or .net.xml path")
+    p.add_argument("--control", choices=("pursuit", "plan", "search"), default="pursuit")
+    p.add_argument("--episodes", type=int, default=10)
+    p.add_argument("--seed-base", type=int, default=1000, help="first seed (default 1000: dev seeds)")
+    args = p.parse_args(argv)
+    if args.episodes < 1:
+        print("error: --episodes must be >= 1", file=sys.stderr)
+        return 2
+    for row in diagnose(args.net, args.control, range(args.seed_base, args.seed_base + args.episodes)):
+        print(json.dumps(row), flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
