@@ -19,6 +19,8 @@ import sys
 from collections import deque
 from typing import Any
 
+import numpy as np
+
 LOOK_BACK_S = (1.0, 2.0, 3.0)
 """Seconds before the crash from which the search starts."""
 AHEAD_M = 45.0
@@ -43,16 +45,20 @@ def diagnose(net: str, control: str, seeds: range, preset: str = "fast") -> list
             obs, info = env.reset(seed=seed)
             driver.reset(seed=seed)
             past: deque[tuple[tuple[float, ...], int]] = deque(maxlen=int(round(max(LOOK_BACK_S) / dt)) + 1)
+            route = env.route
+            assert route is not None
+            waypoints = route.waypoints
             while True:
-                e = env.ep.ego
-                past.append(((e.x, e.y, e.yaw, e.speed, e.steer), env.ep.route_index))
+                e = env.ego
+                assert e is not None
+                index = int(np.argmin(np.hypot(waypoints[:, 0] - e.x, waypoints[:, 1] - e.y)))
+                past.append(((e.x, e.y, e.yaw, e.speed, e.steer), index))
                 obs, _, term, trunc, info = env.step(driver.act(obs, info))
                 if term or trunc:
                     break
             row: dict[str, Any] = {"seed": seed, "outcome": "success" if info["success"] else
                                    (info["crash_kind"] or info["truncation_reason"])}  # fmt: skip
             if row["outcome"] == "offroad":
-                waypoints = env.ep.route.waypoints
                 for back in LOOK_BACK_S:
                     k = int(round(back / dt))
                     if len(past) < k:
@@ -63,8 +69,8 @@ def diagnose(net: str, control: str, seeds: range, preset: str = "fast") -> list
                         f"within_{lateral:g}m": plan_path(path, state, lim, env.on_road, lateral_m=lateral) is not None
                         for lateral in (3.5, lim.corridor_m(3.2))
                     }
-                t = env.ep.route.tangents
-                i = env.ep.route_index
+                t = route.tangents
+                i = past[-1][1]
                 a, b = t[max(i - 60, 0)], t[min(i + 60, len(t) - 1)]
                 turn = math.degrees(math.atan2(b[1], b[0]) - math.atan2(a[1], a[0]))
                 row["route_turn_deg_around_crash"] = round(float((turn + 180) % 360 - 180))
