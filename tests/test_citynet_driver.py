@@ -30,23 +30,14 @@ def nets(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return built_citynets(tmp_path_factory)
 
 
+@pytest.mark.parametrize("control", ["search", "plan"])
 @pytest.mark.parametrize("name", list(citynets.CITYNETS))
-def test_search_driver_on_city_nets(nets: dict[str, Path], name: str) -> None:
+def test_driver_on_city_nets(nets: dict[str, Path], name: str, control: str) -> None:
     from sumo_scenarios.probe import PROBES, probe_scenario
 
     skill1 = [p for p in PROBES if p.name == "skill1"]
-    (row,) = probe_scenario(str(nets[name]), 20, "fast", skill1, control="search")
-    assert row["success_rate"] >= FLOOR[name], (name, row["outcomes"])
+    (row,) = probe_scenario(str(nets[name]), 20, "fast", skill1, control=control)
+    floor = (FLOOR if control == "search" else PLAN_FLOOR)[name]
+    assert row["success_rate"] >= floor, (name, control, row["outcomes"])
     if row["success_rate"] < TARGET:
-        pytest.xfail(f"issue 16 target of {TARGET:.0%} not met on {name}: {row['outcomes']}")
-
-
-@pytest.mark.parametrize("name", list(citynets.CITYNETS))
-def test_planned_turns_driver_on_city_nets(nets: dict[str, Path], name: str) -> None:
-    from sumo_scenarios.probe import PROBES, probe_scenario
-
-    skill1 = [p for p in PROBES if p.name == "skill1"]
-    (row,) = probe_scenario(str(nets[name]), 20, "fast", skill1, control="plan")
-    assert row["success_rate"] >= PLAN_FLOOR[name], (name, row["outcomes"])
-    if row["success_rate"] < TARGET:
-        pytest.xfail(f"issue 16 target of {TARGET:.0%} not met on {name}: {row['outcomes']}")
+        pytest.xfail(f"issue 16 target of {TARGET:.0%} not met on {name} with {control}: {row['outcomes']}")

@@ -27,26 +27,16 @@ def grid(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def _outcomes(net: Path, control: str) -> Counter[str]:
-    from human_oracle.scripted import DriverConfig, ScriptedDriver
     from iddqn_sumo.config import AnimalConfig, EnvConfig, TrafficConfig
     from iddqn_sumo.env import DrivingEnv
+    from sumo_scenarios.probe import Probe, run_probe
 
     base = EnvConfig.preset("fast")
     cfg = replace(base, traffic=replace(TrafficConfig(), n_vehicles=0, parked_cars=False),
                   animals=replace(AnimalConfig(), rate_scale=0.0))  # fmt: skip
     env = DrivingEnv(str(net), config=cfg)
     try:
-        driver = ScriptedDriver(DriverConfig(control=control), ego=cfg.ego, obs=cfg.obs, road=env.on_road)
-        out: Counter[str] = Counter()
-        for seed in SEEDS:
-            obs, info = env.reset(seed=seed)
-            driver.reset(seed=seed)
-            while True:
-                obs, _, term, trunc, info = env.step(driver.act(obs, info))
-                if term or trunc:
-                    break
-            out["success" if info["success"] else (info["crash_kind"] or info["truncation_reason"])] += 1
-        return out
+        return Counter(run_probe(env, Probe("skill1", 1.0), list(SEEDS), control)["outcomes"])
     finally:
         env.close()
 
