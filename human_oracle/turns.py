@@ -46,7 +46,7 @@ EXECUTE_S = 1.5
 
 
 class TurnPlanner:
-    """Plans and replays the steering through tight turns for one car."""
+    """Plans and replays the steering through tight turns and round obstacles for one car."""
 
     def __init__(self, ego: EgoConfig, dt: float, road: OnRoad) -> None:
         self.limits = TurnLimits.from_ego(ego, dt)
