@@ -137,9 +137,7 @@ class ScriptedDriver(HumanPolicy):
     ) -> None:
         self.cfg = config or DriverConfig()
         self.ego = ego or EgoConfig()
-        self.road = road
-        """The road map ``control = 'plan'`` plans tight turns on (world points -> on the road?), e.g.
-        ``DrivingEnv.on_road``; without one, 'plan' steers as 'pursuit'."""
+        # road: the map 'plan' plans on (world points -> on the road?, e.g. DrivingEnv.on_road); none: as 'pursuit'
         self._turns = TurnPlanner(self.ego, step_length_s, road) if road is not None else None
         self.obs_cfg = obs
         self.dt = step_length_s
@@ -189,8 +187,7 @@ class ScriptedDriver(HumanPolicy):
         aim = self._aim + self.cfg.bias_m
         aim_path = _offset_path(path, aim) if aim else path
         if self.cfg.control == "plan" and self._turns is not None:
-            obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
-            obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
+            obstacles = _seen_obstacles(info)
             if not self.cfg.avoid:
                 obstacles = obstacles[:0]
             threat = bool(len(obstacles)) and self._clearance(0.0, obstacles, path, speed) < PLAN_THREAT_M
@@ -223,8 +220,7 @@ class ScriptedDriver(HumanPolicy):
     def _choose_offset(self, obs: dict[str, np.ndarray], info: dict[str, Any], path: np.ndarray, speed: float) -> float:
         """The lateral aim offset: the route itself when it is clear; otherwise, among the offsets with road under
         them, a clear one nearest the current offset (commit to a chosen side), else the one with most clearance."""
-        obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
-        obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
+        obstacles = _seen_obstacles(info)
         # hysteresis: back to the route only with room to spare, so the car does not cut back in front of an obstacle
         need = 0.0 if self._offset == 0.0 else RETURN_MARGIN_M
         if not len(obstacles) or self._clearance(0.0, obstacles, path, speed) >= need:
@@ -241,8 +237,7 @@ class ScriptedDriver(HumanPolicy):
 
     def _plan_offset(self, obs: dict[str, np.ndarray], info: dict[str, Any], path: np.ndarray, speed: float) -> float:
         """The aim offset of the closed-loop avoidance (:func:`human_oracle.avoid.choose_target`)."""
-        obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
-        obstacles = obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
+        obstacles = _seen_obstacles(info)
         c = self.cfg
         idle = self._offset == 0.0 and self._pending is None
         if idle and self._clearance(0.0, obstacles, path, speed, c.plan_horizon_s) >= QUICK_CLEAR_M:
@@ -319,6 +314,12 @@ class ScriptedDriver(HumanPolicy):
             if (drivable[rows[ok], cols[ok]] < 40).any():
                 return False
         return True
+
+
+def _seen_obstacles(info: dict[str, Any]) -> np.ndarray:
+    """The occupied rows of ``info['obstacles']`` (ego frame, see :func:`iddqn_sumo.obstacles.ego_table`)."""
+    obstacles = np.asarray(info.get("obstacles", np.zeros((0, 8))), dtype=np.float64)
+    return obstacles[obstacles[:, 7] > 0] if len(obstacles) else obstacles
 
 
 def _offset_path(path: np.ndarray, offset: float) -> np.ndarray:

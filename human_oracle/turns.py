@@ -30,6 +30,7 @@ from iddqn_sumo.feasibility import (
     plan_path,
     smoothed_curvature,
 )
+from iddqn_sumo.geometry import local_to_world
 
 TRIGGER_M = 25.0
 """A bend within this much route ahead triggers a plan (m)."""
@@ -78,14 +79,12 @@ class TurnPlanner:
             self._after_plan = False
             return None
         x, y, yaw = (float(v) for v in info["ego_pose"])
-        c, s = math.cos(yaw), math.sin(yaw)
-        local = np.vstack([[0.0, 0.0], route_ahead])
-        world = np.stack([x + local[:, 0] * c - local[:, 1] * s, y + local[:, 0] * s + local[:, 1] * c], axis=1)
+        world = local_to_world(np.vstack([[0.0, 0.0], route_ahead]), x, y, yaw)
         start = (x, y, yaw, float(info["speed_kmh"]) / 3.6, math.radians(float(info["steer_deg"])))
         self._after_plan = True
         plan = None
         for scale in MARGIN_SCALES if len(obstacles) else (0.0,):
-            discs = _discs(obstacles, route_ahead, x, y, c, s, self._horizon, self.dt, scale)
+            discs = _discs(obstacles, route_ahead, (x, y, yaw), self._horizon, self.dt, scale)
             plan = plan_path(world, start, self.limits, self.road, obstacles=discs)
             if plan is not None:
                 break
@@ -107,10 +106,7 @@ MARGIN_SCALES = (1.0, 0.0)
 def _discs(
     obstacles: np.ndarray,
     route: np.ndarray,
-    x: float,
-    y: float,
-    c: float,
-    s: float,
+    pose: tuple[float, float, float],
     steps: int,
     dt: float,
     scale: float = 1.0,
@@ -120,7 +116,7 @@ def _discs(
     parked cars stand; a vehicle moving along the route (its heading within 45 degrees of the route's, either way)
     keeps its distance beside it and its speed along it, so it follows the road's bends; other vehicles go
     straight. Vehicles right behind the car in its lane are left out (they follow it). ``route``: the route
-    ahead in the ego frame, from the car."""
+    ahead in the ego frame, from the car; ``pose``: the car's world pose (x, y, yaw)."""
     rows = [o for o in obstacles if o[7] > 0 and not (o[7] == 1 and o[0] < -2.0 and abs(o[1]) < 2.0)]
     if not rows:
         return None
@@ -138,7 +134,7 @@ def _discs(
             along = -length / 2 + part * (k + 0.5)
             px, py = ox + along * math.cos(oyaw), oy + along * math.sin(oyaw)
             local = _predict(px, py, oyaw, vx, vy, int(kind), times, guide, seg, s_nodes)
-            track.append(np.stack([x + local[:, 0] * c - local[:, 1] * s, y + local[:, 0] * s + local[:, 1] * c], 1))
+            track.append(local_to_world(local, *pose))
             rad.append(r)
     return MovingDiscs(np.stack(track, axis=1), np.array(rad))
 

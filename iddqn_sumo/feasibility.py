@@ -87,13 +87,7 @@ class TurnLimits:
     def from_config(cls, cfg: EnvConfig | None = None) -> TurnLimits:
         """The limits of an env config (the default config where None)."""
         cfg = cfg if cfg is not None else EnvConfig()
-        e = cfg.ego
-        return cls(
-            wheelbase_m=e.wheelbase_m, rear_axle_to_cg_m=e.rear_axle_to_cg_m, max_steer_deg=e.max_steer_deg,
-            n_actions=e.n_actions, steer_rate_deg_s=e.steer_rate_deg_s, speed_min_kmh=e.speed_min_kmh,
-            speed_max_kmh=e.speed_max_kmh, speed_time_constant_s=e.speed_time_constant_s, dt_s=cfg.sim.step_length_s,
-            car_width_m=e.width_m, slack_m=cfg.crash.offroad_tolerance_m, car_length_m=e.length_m,
-        )  # fmt: skip
+        return cls.from_ego(cfg.ego, cfg.sim.step_length_s, cfg.crash.offroad_tolerance_m)
 
     @classmethod
     def from_ego(cls, ego: EgoConfig, dt_s: float, slack_m: float = 0.0) -> TurnLimits:

@@ -148,6 +148,14 @@ def world_to_local(points: FloatArray, x: float, y: float, yaw: float) -> FloatA
     return np.stack([d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c], axis=1)
 
 
+def local_to_world(points: FloatArray, x: float, y: float, yaw: float) -> FloatArray:
+    """Points (..., 2) in the frame of a pose (+x forward, +y to the left) in the world frame: the inverse of
+    :func:`world_to_local`."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    p = np.asarray(points, dtype=np.float64)
+    return np.stack([x + p[..., 0] * c - p[..., 1] * s, y + p[..., 0] * s + p[..., 1] * c], axis=-1)
+
+
 @dataclass(frozen=True)
 class MapFrame:
     """Pixel grid of a map raster: pixel (col, row) covers x0 + col*res, y1 - row*res."""

@@ -9,7 +9,7 @@ import pytest
 
 from iddqn_sumo import dynamics
 from iddqn_sumo.config import EgoConfig
-from iddqn_sumo.geometry import box_corners, boxes_overlap, resample_polyline, world_to_local
+from iddqn_sumo.geometry import box_corners, boxes_overlap, local_to_world, resample_polyline, world_to_local
 
 CFG = EgoConfig()
 
@@ -87,6 +87,7 @@ def test_box_corners_and_overlap_by_hand() -> None:
 def test_frames_and_polylines() -> None:
     loc = world_to_local(np.array([[1.0, 1.0]]), 1.0, 0.0, math.pi / 2)
     assert np.allclose(loc, [[1.0, 0.0]])  # 1 m ahead of a car heading north
+    assert np.allclose(local_to_world(loc, 1.0, 0.0, math.pi / 2), [[1.0, 1.0]])
     p = resample_polyline(np.array([[0, 0], [10, 0], [10, 5]]), 0.5)
     assert len(p) == 31 and np.allclose(p[-1], [10, 5])
 
