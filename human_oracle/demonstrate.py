@@ -46,7 +46,7 @@ def record(args: argparse.Namespace) -> int:
     out.mkdir(parents=True, exist_ok=True)
     save_toml(cfg, out / "config.toml")
     save_toml(driver_cfg, out / "driver.toml")
-    human = ScriptedDriver(driver_cfg, ego=cfg.ego, obs=cfg.obs, step_length_s=cfg.sim.step_length_s, road=env.on_road)
+    human = ScriptedDriver.for_env(driver_cfg, env)
     try:
         episodes, successes = record_demonstrations(env, human, out / "store", args.steps, args.seed,
                                                     progress=not args.no_progress)  # fmt: skip

@@ -29,6 +29,8 @@ def make_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", type=Path, default=None, help="env config TOML (overrides --preset)")
     p.add_argument("--seed", type=int, default=0, help="seed of the first episode")
     p.add_argument("--skill", type=float, default=1.0, help="driver skill in [0, 1] (1 = best)")
+    p.add_argument("--control", choices=("plan", "pursuit", "search"), default="plan",
+                   help="the driver's steering (DriverConfig.control; default plan)")  # fmt: skip
     p.add_argument("--max-steps", type=int, default=None, help="truncate episodes after this many steps")
     p.add_argument("--strip-every", type=int, default=40, help="steps between frames of a PNG strip")
     p.add_argument("--debug", action="store_true", help="show tracebacks")
@@ -98,7 +100,7 @@ def drive(args: argparse.Namespace) -> int:
     if args.max_steps is not None:
         cfg = replace(cfg, max_episode_steps=args.max_steps)
     env = DrivingEnv(args.scenario, config=cfg, render_mode="rgb_array")
-    driver = ScriptedDriver(DriverConfig(skill=args.skill, seed=args.seed), ego=cfg.ego, obs=cfg.obs)
+    driver = ScriptedDriver.for_env(DriverConfig(skill=args.skill, seed=args.seed, control=args.control), env)
     out: Path = args.out
     out.parent.mkdir(parents=True, exist_ok=True)
     writers = _writers(out, cfg.obs.render_px, env.metadata["render_fps"])

@@ -6,17 +6,18 @@ the same interface, ``act(obs, info) -> int``, returning one of the env's discre
 The driver reads what a human sees of the road: the route ahead (``info['route_ahead']``, ego frame), nearby
 obstacles (``info['obstacles']``) and the drivable-area channel of the newest raster frame (``obs['image']``).
 
-* **Pure pursuit** (``control = 'pursuit'``, the default; Coulter 1992): aim at the route point
+* **Pure pursuit** (``control = 'pursuit'``; Coulter 1992; the default until 15 Dec 2026): aim at the route point
   ``lookahead_s * speed`` metres ahead of the rear axle, steer ``delta = atan(2 L sin(alpha) / l_d)``. It cuts the
   inside of tight (80-90 degree) junction corners at 32-40 km/h.
 * **Search** (``control = 'search'``; issue 16): a short search over the env's actions with the env's bicycle model
   that keeps the car's outline on the drivable area it sees while following the aim path
   (:mod:`human_oracle.search`). Measured better on city nets and worse on mountain (docs/scenarios.md, section 6).
-* **Planned turns and avoidance** (``control = 'plan'``; issue 16): pure pursuit, except where a bend ahead is
-  tighter than the route sampler's quick check accepts or an obstacle comes near the route: there the driver runs the
-  route sampler's own feasibility search from the car's real state on the road map (``road``, e.g.
+* **Planned turns and avoidance** (``control = 'plan'``, the default; issue 16): pure pursuit, except where a bend
+  ahead is tighter than the route sampler's quick check accepts or an obstacle comes near the route: there the driver
+  runs the route sampler's own feasibility search from the car's real state on the road map (``road``, e.g.
   ``DrivingEnv.on_road``), with its body and the predicted obstacles checked, and steers the plan
-  (:mod:`human_oracle.turns`). Without a road map it steers as 'pursuit'.
+  (:mod:`human_oracle.turns`). Without a road map it steers as 'pursuit'; :meth:`ScriptedDriver.for_env` passes
+  the env's own.
 * **Avoidance**: the driver predicts every obstacle at constant velocity over ``horizon_s`` and, if one would come
   within the car's corridor, shifts its aim sideways to the smallest lateral offset (from a fixed list) whose
   corridor stays clear and on drivable ground; it returns to the route once clear (``avoid_model = 'offsets'``, the
@@ -74,12 +75,12 @@ class DriverConfig:
     """Reaction delay at skill 0 (s)."""
     steer_noise_deg: float = 6.0
     """Standard deviation of the steering noise at skill 0 (deg)."""
-    control: str = field(default="pursuit", metadata={"omit_default": True})
-    """How it steers along its aim path: 'pursuit' (pure pursuit; cuts tight junction corners), 'plan' (pursuit, with
-    tight turns and obstacles planned by the feasibility search on the road map, :mod:`human_oracle.turns`; needs
-    the driver's ``road``) or 'search' (a short search over the actions with the env's bicycle model,
-    :mod:`human_oracle.search`). Issue 16, docs/scenarios.md section 7: 'plan' is opt-in until measured as the
-    default."""
+    control: str = field(default="plan", metadata={"saved_default": "pursuit"})
+    """How it steers along its aim path: 'plan' (pure pursuit, with tight turns and obstacles planned by the
+    feasibility search on the road map, :mod:`human_oracle.turns`; needs the driver's ``road``, without one it
+    steers as 'pursuit'), 'pursuit' (pure pursuit alone; cuts tight junction corners; the default until 15 Dec 2026,
+    so a saved config without this key means it) or 'search' (a short search over the actions with the env's
+    bicycle model, :mod:`human_oracle.search`). Issue 16, docs/scenarios.md section 7."""
     search_horizon_s: float = field(default=2.4, metadata={"omit_default": True})
     """How far ahead the search predicts each plan (s)."""
     lookahead_s: float = 0.7
@@ -147,6 +148,13 @@ class ScriptedDriver(HumanPolicy):
         self._offset = 0.0
         self._aim = 0.0
         self._pending: tuple[float, float] | None = None
+
+    @classmethod
+    def for_env(cls, config: DriverConfig | None, env: Any) -> ScriptedDriver:
+        """The driver for an open :class:`~iddqn_sumo.env.DrivingEnv`: its car, raster, step length and road map
+        (what 'plan' plans on)."""
+        c = env.cfg
+        return cls(config, ego=c.ego, obs=c.obs, step_length_s=c.sim.step_length_s, road=env.on_road)
 
     def reset(self, seed: int | None = None) -> None:
         """Forget the past (call at every episode start); ``seed`` reseeds the noise."""

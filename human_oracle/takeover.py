@@ -116,9 +116,7 @@ def make_human(cfg: TakeoverConfig, driver: DriverConfig, env: DrivingEnv) -> Hu
     if cfg.human == "scripted":
         from .scripted import ScriptedDriver
 
-        return ScriptedDriver(
-            driver, ego=env.cfg.ego, obs=env.cfg.obs, step_length_s=env.cfg.sim.step_length_s, road=env.on_road
-        )
+        return ScriptedDriver.for_env(driver, env)
     if cfg.human in LIVE_HUMANS:
         from .live import LiveHuman
 

@@ -448,6 +448,35 @@ def read_toml(path: str | Path, what: str = "config file") -> dict[str, Any]:
         raise ConfigError(f"{what} {path} is not valid TOML ({e}); fix the syntax") from None
 
 
+def with_saved_defaults(cls: type[Any], data: dict[str, Any]) -> dict[str, Any]:
+    """``data`` (a saved config's tables) with every absent field marked ``saved_default`` set to that value.
+
+    Such a field changed its default after files were written that left it out at the old one (``omit_default``),
+    so its absence in a saved file means the old default, never the new one. Nested sections recurse."""
+    out = dict(data)
+    hints = typing.get_type_hints(cls)
+    for f in dataclasses.fields(cls):
+        tp = hints[f.name]
+        if dataclasses.is_dataclass(tp) and isinstance(out.get(f.name, {}), dict):
+            sub = with_saved_defaults(tp, out.get(f.name, {}))  # type: ignore[arg-type]
+            if sub or f.name in out:
+                out[f.name] = sub
+        elif "saved_default" in f.metadata and f.name not in out:
+            out[f.name] = f.metadata["saved_default"]
+    return out
+
+
+def load_saved(cls: type[T], path: str | Path, what: str = "saved config") -> T:
+    """Load a config a run wrote (its ``config.toml``): as :func:`load_toml`, except that fields whose default has
+    changed since (``saved_default`` metadata) keep the default they had when such a file left them out."""
+    path = Path(path)
+    data = with_saved_defaults(cls, read_toml(path, what))
+    try:
+        return from_dict(cls, data)
+    except ConfigError as e:
+        raise ConfigError(f"{what} {path}: {e}") from None
+
+
 def load_toml(cls: type[T], path: str | Path) -> T:
     """Load a config dataclass from TOML; keys that are absent keep their defaults."""
     path = Path(path)

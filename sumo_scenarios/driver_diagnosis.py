@@ -37,8 +37,7 @@ def diagnose(net: str, control: str, seeds: range, preset: str = "fast") -> list
     env = DrivingEnv(net, preset=preset)
     lim = TurnLimits.from_config(env.cfg)
     dt = env.cfg.sim.step_length_s
-    driver = ScriptedDriver(DriverConfig(control=control), ego=env.cfg.ego, obs=env.cfg.obs, step_length_s=dt,
-                            road=env.on_road)  # fmt: skip
+    driver = ScriptedDriver.for_env(DriverConfig(control=control), env)
     rows = []
     try:
         for seed in seeds:
@@ -83,7 +82,12 @@ def diagnose(net: str, control: str, seeds: range, preset: str = "fast") -> list
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m sumo_scenarios.driver_diagnosis", description=__doc__.split("\n")[0])
     p.add_argument("net", help="scenario name or .net.xml path")
-    p.add_argument("--control", choices=("pursuit", "plan", "search"), default="pursuit")
+    p.add_argument(
+        "--control",
+        choices=("pursuit", "plan", "search"),
+        default="pursuit",
+        help="the steering to diagnose (default pursuit, whose off-road crashes this tool was built for)",
+    )
     p.add_argument("--episodes", type=int, default=10)
     p.add_argument("--seed-base", type=int, default=1000, help="first seed (default 1000: dev seeds)")
     args = p.parse_args(argv)

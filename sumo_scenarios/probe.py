@@ -3,8 +3,9 @@
 python -m sumo_scenarios probe [NAME|NET ...] [--episodes 20] [--preset fast] [--out probe.json]
 
 The probes are the scripted driver of :mod:`human_oracle.scripted` at skill 1, 0.75 and 0.5 (reaction delay and
-steering noise grow as the skill falls), and a lane keeper: the same pure pursuit on the route with no obstacle
-handling at all (``avoid = False``, skill 1). Episode ``i`` of every probe uses env seed ``seed_base + i`` and the
+steering noise grow as the skill falls; its steering is ``--control``, default the driver's default 'plan'), and a
+lane keeper: pure pursuit on the route with no obstacle handling and no planned turns (``avoid = False``,
+``control = 'pursuit'``, skill 1). Episode ``i`` of every probe uses env seed ``seed_base + i`` and the
 driver's noise is seeded with the same number, so each probe sees the same traffic, animals and light on a
 scenario and a rerun gives the same table.
 """
@@ -24,32 +25,35 @@ PROBE_SEED_BASE = 0
 """Seeds of the probe episodes start here (the driver acceptance tests use 0-19 as well)."""
 
 
+DEFAULT_CONTROL = "plan"
+"""The scripted driver's default steering (``DriverConfig().control``, tested equal)."""
+
+
 @dataclass(frozen=True)
 class Probe:
     name: str
     skill: float
     avoid: bool = True
+    control: str | None = None
+    """Steering this probe always uses; ``None``: the one the probe run asks for."""
 
 
 PROBES: tuple[Probe, ...] = (
     Probe("skill1", 1.0),
     Probe("skill0.75", 0.75),
     Probe("skill0.5", 0.5),
-    Probe("lanekeep", 1.0, avoid=False),
+    Probe("lanekeep", 1.0, avoid=False, control="pursuit"),  # a lane keeper: no obstacles and no planned turns
 )
 
 
-def run_probe(env: Any, probe: Probe, seeds: Sequence[int], control: str = "pursuit") -> dict[str, Any]:
+def run_probe(env: Any, probe: Probe, seeds: Sequence[int], control: str = DEFAULT_CONTROL) -> dict[str, Any]:
     """Drive ``probe`` on an open env for the given seeds; its success and crash rates and outcomes. ``control``
-    is the driver's steering (``DriverConfig.control``: 'pursuit' or 'search')."""
+    is the driver's steering (``DriverConfig.control``: 'plan', 'pursuit' or 'search'), unless the probe fixes its
+    own (the lane keeper)."""
     from human_oracle.scripted import DriverConfig, ScriptedDriver
 
-    driver = ScriptedDriver(
-        DriverConfig(skill=probe.skill, avoid=probe.avoid, control=control),
-        ego=env.cfg.ego,
-        obs=env.cfg.obs,
-        step_length_s=env.cfg.sim.step_length_s,
-        road=env.on_road,
+    driver = ScriptedDriver.for_env(
+        DriverConfig(skill=probe.skill, avoid=probe.avoid, control=probe.control or control), env
     )
     outcomes: list[str] = []
     returns: list[float] = []
@@ -81,7 +85,7 @@ def probe_scenario(
     preset: str = "fast",
     probes: Sequence[Probe] = PROBES,
     seed_base: int = 0,
-    control: str = "pursuit",
+    control: str = DEFAULT_CONTROL,
 ) -> list[dict[str, Any]]:
     """Every probe on one scenario (one env, closed afterwards)."""
     from iddqn_sumo.env import DrivingEnv
@@ -122,7 +126,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--probes", default=",".join(p.name for p in PROBES), help="comma-separated probe names")
     p.add_argument("--seed-base", type=int, default=PROBE_SEED_BASE, help="seed of the first episode (default 0)")
     p.add_argument("--out", type=Path, help="also write the rows as JSON to this file")
-    p.add_argument("--control", choices=("pursuit", "plan", "search"), default="pursuit", help="the driver's steering")
+    p.add_argument(
+        "--control",
+        choices=("plan", "pursuit", "search"),
+        default=DEFAULT_CONTROL,
+        help=f"the driver's steering (default {DEFAULT_CONTROL}; the lane keeper always steers 'pursuit')",
+    )
 
 
 def run(args: argparse.Namespace) -> int:

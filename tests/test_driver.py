@@ -1,6 +1,6 @@
 """Acceptance: the roads are drivable with 33 angles at 32-40 km/h, and crashes are detected.
 
-The scripted driver at its best skill must finish >= 90 % of 20 seeded episodes with success (return > 1000) and no
+The scripted driver (its default steering, 'plan', on the env's road map) at its best skill must finish >= 90 % of 20 seeded episodes with success (return > 1000) and no
 crash on each network; a uniformly random policy must crash in >= 95 % of episodes. Episodes are seeded, so the
 outcome is reproducible (same seed, same config -> same returns).
 """
@@ -19,7 +19,7 @@ pytestmark = pytest.mark.sumo
 
 def _drive(scenario: str, seeds: range, policy: str) -> list[dict]:
     env = DrivingEnv(scenario, preset="fast")
-    driver = ScriptedDriver(DriverConfig(skill=1.0), ego=env.cfg.ego, obs=env.cfg.obs)
+    driver = ScriptedDriver.for_env(DriverConfig(skill=1.0), env)  # the default driver, as training builds it
     assert isinstance(driver, HumanPolicy)
     rng = np.random.default_rng(123)
     out = []

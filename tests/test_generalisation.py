@@ -149,7 +149,7 @@ def test_residential_is_byte_identical_to_before_issue_15() -> None:
     h.update(d.tobytes())
     h.update(m.tobytes())
     assert h.hexdigest() == "46bc383a8fc8196f5d9e445d1e170a0874021abaff7a7d964d667553a8cdeb53"
-    drv = ScriptedDriver(DriverConfig(skill=0.75), ego=env.cfg.ego, obs=env.cfg.obs)
+    drv = ScriptedDriver(DriverConfig(skill=0.75, control="pursuit"), ego=env.cfg.ego, obs=env.cfg.obs)
     try:
         for seed in (0, 1):
             obs, info = env.reset(seed=seed)

@@ -53,7 +53,6 @@ def test_pursuit_steers_into_the_curve_with_the_bicycle_angle() -> None:
 
 
 def test_search_steers_into_the_curve_with_the_bicycle_angle() -> None:
-    assert DriverConfig().control == "pursuit"  # the default until the search is better everywhere
     drv = ScriptedDriver(DriverConfig(control="search"), ego=EGO, obs=OBS)
     straight = np.stack([2.0 * np.arange(1, 21), np.zeros(20)], axis=1)
     assert drv.act(*_inputs(straight)) == 16
@@ -125,3 +124,25 @@ def test_bad_driver_config() -> None:
         DriverConfig(skill=1.5)
     with pytest.raises(ConfigError, match="driver.control='mpc': use 'pursuit', 'plan' or 'search'"):
         DriverConfig(control="mpc")
+
+
+def test_the_default_steering_is_plan_and_an_old_saved_config_keeps_pursuit(tmp_path) -> None:
+    """Issue 16: 'plan' is the default since it met the rule of docs/scenarios.md section 7; a run config written
+    before that left ``control`` out at its old default, 'pursuit', and must keep steering so when resumed."""
+    import tomli_w
+
+    from iddqn_sumo.config import load_saved, load_toml, save_toml, to_dict
+    from iddqn_sumo.runs import TrainConfig
+    from sumo_scenarios.probe import DEFAULT_CONTROL, PROBES
+
+    assert DriverConfig().control == DEFAULT_CONTROL == "plan"
+    assert {p.name: p.control for p in PROBES}["lanekeep"] == "pursuit"
+    cfg = TrainConfig.preset("tiny")
+    save_toml(cfg, tmp_path / "new.toml")  # a run written now names its steering
+    assert 'control = "plan"' in (tmp_path / "new.toml").read_text()
+    assert load_saved(TrainConfig, tmp_path / "new.toml") == cfg
+    old = to_dict(cfg, omit_unused=True)
+    del old["driver"]["control"]  # what every run wrote before the switch
+    (tmp_path / "old.toml").write_text(tomli_w.dumps(old))
+    assert load_saved(TrainConfig, tmp_path / "old.toml").driver.control == "pursuit"
+    assert load_toml(TrainConfig, tmp_path / "old.toml").driver.control == "plan"  # a user's partial file: defaults

@@ -23,7 +23,7 @@ import numpy as np
 import torch
 
 from ..cli import run_cli
-from ..config import atomic_write_bytes, from_dict, load_toml, save_toml, to_dict
+from ..config import atomic_write_bytes, from_dict, load_saved, load_toml, save_toml, to_dict
 from ..device import resolve_device
 from ..errors import ConfigError
 from ..rundir import RunDir
@@ -38,7 +38,7 @@ def _train_config(run: Path) -> Any:
 
     if not RunDir(run).is_run():
         raise ConfigError(f"{run} is not a run folder (no config.toml); give the folder a training run wrote")
-    return load_toml(TrainConfig, RunDir(run).config)
+    return load_saved(TrainConfig, RunDir(run).config)
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -108,8 +108,7 @@ def collect(args: argparse.Namespace) -> int:
     env = DrivingEnv(scenario, config=tcfg.env)
     c, h, w = 3, tcfg.env.obs.height_px, tcfg.env.obs.width_px
     writer = StoreWriter(out, (c, h, w), tcfg.store_chunk)
-    driver = ScriptedDriver(tcfg.driver, ego=tcfg.env.ego, obs=tcfg.env.obs, step_length_s=tcfg.env.sim.step_length_s,
-                            road=env.on_road)  # fmt: skip
+    driver = ScriptedDriver.for_env(tcfg.driver, env)
     try:
         rates = run_collect(env, driver, _agent(args.run, tcfg, args.seed), tcfg.env.ego.n_actions, writer, out, ccfg,
                             progress=not args.no_progress, scenario=scenario)  # fmt: skip

@@ -57,13 +57,13 @@ def load_run_agent(run_dir: str | Path, checkpoint: str) -> tuple[Any, Any]:
     import torch
 
     from ..agents import build_agent
-    from ..config import load_toml
+    from ..config import load_saved
     from ..rundir import RunDir
     from .config import TrainConfig
 
     torch.set_num_threads(1)
     paths = RunDir(Path(run_dir))
-    cfg = load_toml(TrainConfig, paths.config)
+    cfg = load_saved(TrainConfig, paths.config)
     agent = build_agent(cfg)
     paths.load_into(agent, checkpoint, f"checkpoint {checkpoint} of {run_dir} does not fit the run config",
                     "evaluate a checkpoint written by this run")  # fmt: skip

@@ -12,7 +12,7 @@ import numpy as np
 from human_oracle import HumanPolicy
 from human_oracle.takeover import check_human_source
 
-from ..config import load_toml, merge, read_toml, save_toml
+from ..config import load_saved, merge, read_toml, save_toml
 from ..errors import ConfigError
 from ..feasibility import TurnLimits
 from ..rundir import RunDir, load_checkpoint
@@ -98,7 +98,7 @@ def resume(run_dir: Path, steps: int | None = None, device: str | None = None) -
     paths = RunDir(run_dir)
     if not paths.is_run():
         raise ConfigError(f"{run_dir} is not a run folder (no config.toml); give the folder a run wrote")
-    cfg = load_toml(TrainConfig, paths.config)
+    cfg = load_saved(TrainConfig, paths.config)
     if steps is not None:
         at = int(load_checkpoint(paths.latest)["step"])  # a missing or damaged checkpoint: the resume's own line
         if steps < at:
