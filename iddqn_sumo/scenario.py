@@ -48,9 +48,6 @@ PARKED_CAR_WIDTH_M = 1.8
 TRAFFIC_POOL_SIZE = 256
 """Number of distinct background-vehicle routes per scenario."""
 TRAFFIC_POOL_SEED = 7919
-TURN_PROBABILITY = 0.8
-"""Under the 'turns' route policy, the chance of turning where a route could turn or go straight (the uniform
-sampler turns with 1/2 at a T-junction's through road, 2/3 at a crossroads)."""
 PARKING_SLOT_M = 6.5
 """Length of one parking slot along a parking lane (m)."""
 
@@ -272,21 +269,21 @@ class Scenario:
             while total < length_m:
                 options = self.next_lanes(lanes[-1])
                 if ego is not None:
-                    options = ego.options(lanes[-1], options)
+                    options = ego.options(lanes[-1], options, first=len(lanes) == 1)
                 if not options:
                     break
-                if self.spec.route_policy == "turns":
-                    options = self._turns_first(lanes[-1], options, rng)
                 vias, nxt, added = options[int(rng.integers(len(options)))]
                 lanes.extend(vias)
                 lanes.append(nxt)
                 total += added
+            if ego is not None and not ego.accept(lanes):
+                continue
             if best is None or total > best[0]:
                 best = (total, lanes)
             if total >= length_m:
                 break
-        if ego is not None and ego.rejected() and (best is None or best[0] < MIN_ROUTE_M):
-            raise ego.no_route_error(0.0 if best is None else best[0], MIN_ROUTE_M)
+        if ego is not None and (best is None or best[0] < MIN_ROUTE_M):
+            ego.raise_no_route(0.0 if best is None else best[0], MIN_ROUTE_M)
         assert best is not None
         if best[0] < MIN_ROUTE_M:
             raise ScenarioError(
@@ -294,17 +291,6 @@ class Scenario:
                 f"{best[0]:.0f} m, need at least {MIN_ROUTE_M:.0f} m; use a network with connected roads for cars"
             )
         return best
-
-    def _turns_first(
-        self, lane_id: str, options: list[tuple[list[str], str, float]], rng: np.random.Generator
-    ) -> list[tuple[list[str], str, float]]:
-        """The turning options of a lane with probability :data:`TURN_PROBABILITY` where both turning and going
-        straight are possible, else all of them (the 'turns' route policy)."""
-        turning = {c.getToLane().getID() for c in self.net.getLane(lane_id).getOutgoing() if c.getDirection() != "s"}
-        turns = [o for o in options if o[1] in turning]
-        if not turns or len(turns) == len(options):
-            return options
-        return turns if rng.random() < TURN_PROBABILITY else [o for o in options if o[1] not in turning]
 
     def sample_route(
         self, rng: np.random.Generator, length_m: float, attempts: int = 40, limits: TurnLimits | None = None

@@ -86,9 +86,8 @@ class ScenarioSpec:
     appearance: Appearance = Appearance()
     """How the roads look in the raster."""
     route_policy: str = "uniform"
-    """Ego route sampler: 'uniform' (a uniform choice at every junction) or 'turns' (where a route could turn or
-    go straight it turns with probability ``iddqn_sumo.scenario.TURN_PROBABILITY`` = 0.8; the uniform sampler turns
-    at about half of such junctions on residential)."""
+    """Ego routes: 'uniform' (a uniform choice at every junction), 'train' (never a held-out junction movement) or
+    'held_out' (only routes through a held-out movement); the split is ``iddqn_sumo.route_split``."""
 
 
 SCENARIOS: dict[str, ScenarioSpec] = {
@@ -99,15 +98,16 @@ SCENARIOS: dict[str, ScenarioSpec] = {
         description="neighbourhood: junctions, bends of varying radius, two-way streets, parking lanes",
         animal_rate_per_min=2.0,
         light_probabilities=(0.5, 0.3, 0.2),
+        route_policy="train",
     ),
     "residential_routes": ScenarioSpec(
         name="residential_routes",
         net_file=ROOT / "residential" / "residential.net.xml",
         split="test",
-        description="residential with held-out routes: turn-heavy (turn with p 0.8 where a route could go straight)",
+        description="residential with held-out routes: each goes through a junction movement training never takes",
         animal_rate_per_min=2.0,
         light_probabilities=(0.5, 0.3, 0.2),
-        route_policy="turns",
+        route_policy="held_out",
     ),
     "mountain": ScenarioSpec(
         name="mountain",

@@ -322,7 +322,48 @@ def scenario_stats(scenario: str) -> dict[str, object]:
 
     spec = resolve(scenario)
     lanes, nodes = read_net(str(spec.net_file))
-    return {"scenario": spec.name, **net_stats(lanes, nodes, scenario_settings(spec)), **usage_stats(spec)}
+    row = net_stats(lanes, nodes, scenario_settings(spec))
+    return {"scenario": spec.name, **row, **usage_stats(spec), **route_stats(spec)}
+
+
+ROUTE_SAMPLES = 200
+"""Ego routes :func:`route_stats` samples (seed 0, the env's default route length)."""
+
+
+def route_stats(spec: object, n: int = ROUTE_SAMPLES) -> dict[str, object]:
+    """What the ego's sampled routes ask of it (the scenario's own route policy; the network measures above
+    cannot see a route policy): share of route length with radius below 50 / 30 m, heading change per km, and
+    per km passages through junctions where 3+ roads meet and turns (left or right) there."""
+    from iddqn_sumo.config import EnvConfig
+    from iddqn_sumo.route_split import junction_roads
+    from iddqn_sumo.scenario import load_scenario
+
+    sc = load_scenario(spec)  # type: ignore[arg-type]
+    rng = np.random.default_rng(0)
+    segs, kappas, turn, passages, turns = [], [], 0.0, 0, 0
+    for _ in range(n):
+        route = sc.sample_route(rng, EnvConfig().route_length_m)
+        seg, kappa, t = lane_curvature(route.waypoints)
+        segs.append(seg)
+        kappas.append(kappa)
+        turn += t
+        normal = [lid for lid in route.lanes if not lid.startswith(":")]
+        for a, b in zip(normal, normal[1:], strict=False):
+            lane = sc.net.getLane(a)
+            if junction_roads(lane.getEdge().getToNode()) < 3:
+                continue
+            passages += 1
+            turns += next(c.getDirection() for c in lane.getOutgoing() if c.getToLane().getID() == b) in "lrLR"
+    seg = np.concatenate(segs)
+    km = float(seg.sum()) / 1000.0
+    share, _, _ = _radius_distribution(seg, np.concatenate(kappas))
+    return {
+        "route_share_r50": round(share[50.0], 4),
+        "route_share_r30": round(share[30.0], 4),
+        "route_heading_deg_per_km": round(math.degrees(turn) / km, 1),
+        "route_junctions_per_km": round(passages / km, 3),
+        "route_turns_per_km": round(turns / km, 3),
+    }
 
 
 def usage_stats(spec: object) -> dict[str, object]:
@@ -366,8 +407,10 @@ def markdown_table(rows: Sequence[dict[str, object]]) -> str:
             f"- {r['scenario']}: junctions by roads {r['junctions_by_roads']}; radius distribution {r['radius_hist']}; "
             f"light day/dusk/night {r['p_day']}/{r['p_dusk']}/{r['p_night']}; road km {r['road_km']}; "
             f"narrowest lane {r['lane_width_min_m']} m; animals/km {r['animals_per_km']}; "
-            f"usable by the ego {r['usable_lane_share']:.0%} of lane length, {r['usable_turns']} turns"
-            + (f"; appearance {r['appearance']}" if r["appearance"] else "")
+            f"usable by the ego {r['usable_lane_share']:.0%} of lane length, {r['usable_turns']} turns; "
+            f"ego routes: R<50 {r['route_share_r50']:.1%}, R<30 {r['route_share_r30']:.1%}, "
+            f"{r['route_heading_deg_per_km']} deg/km, {r['route_junctions_per_km']} J3+ passages/km, "
+            f"{r['route_turns_per_km']} turns/km" + (f"; appearance {r['appearance']}" if r["appearance"] else "")
         )
     return "\n".join([head, sep, *body, "", *extra])
 

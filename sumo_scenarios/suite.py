@@ -10,8 +10,9 @@ The ``generalisation`` suite (issue 15), from the training env outwards; each it
 0. residential with held-out seeds: the training network and settings, episode seeds from 2,000,000 on (training
    resets with the run seed once, then continues its own generator; the evaluator's default seeds start at
    1,000,000), so the traffic, animals and light are new draws;
-1. residential with held-out routes: turn-heavy ego routes (they turn at 74 % of the junctions where they could
-   go straight, training routes at 52 %): a shifted route distribution, not a disjoint one;
+1. residential with held-out routes: every ego route goes through a junction movement that training routes never
+   take (one movement per junction of three or more roads is held out; ``iddqn_sumo.route_split``,
+   docs/scenarios.md section 4a);
 2. mountain: a new network (hairpins of R 16 m, 3.4 m lanes, denser traffic, more animals and night) drawn like
    the training env;
 3. coastal: a new network (tight S-bends, 3.2 m lanes, more traffic, night and noise) that also looks different

@@ -109,37 +109,13 @@ def test_coastal_raster_shows_what_training_never_shows() -> None:
     assert marking_per_lane_m(coastal) < 0.4 * marking_per_lane_m(resid)
 
 
-def _turn_share(name: str, n: int = 40) -> float:
-    """Share of junction passages that turn, where the route could turn or go straight."""
-    from iddqn_sumo.scenario import load_scenario
-
-    sc = load_scenario(name)
-    rng = np.random.default_rng(0)
-    turned = could = 0
-    for _ in range(n):
-        normal = [lid for lid in sc.sample_route(rng, 1500).lanes if not lid.startswith(":")]
-        for a, b in zip(normal, normal[1:], strict=False):
-            conns = [c for c in sc.net.getLane(a).getOutgoing() if c.getToLane().allows("passenger")]
-            dirs = {c.getDirection() for c in conns if c.getDirection() not in ("t", "T")}
-            if "s" in dirs and len(dirs) > 1:
-                could += 1
-                turned += next(c.getDirection() for c in conns if c.getToLane().getID() == b) != "s"
-    return turned / could
-
-
-def test_held_out_routes_turn_more_often_than_training_routes() -> None:
-    from iddqn_sumo.scenario import TURN_PROBABILITY
-
-    held_out, training = _turn_share("residential_routes"), _turn_share("residential")
-    assert held_out == pytest.approx(TURN_PROBABILITY, abs=0.08)
-    assert held_out > training + 0.1
-
-
 @pytest.mark.sumo
 def test_residential_is_byte_identical_to_before_issue_15() -> None:
     """Residential's rasters and two scripted episodes hash to what they gave before the appearance and traffic
     fields existed (computed at commit 4bef8cd). If a later change to the env is meant to change residential,
-    recompute the hashes with this test's code and say so in the commit."""
+    recompute the hashes with this test's code and say so in the commit. Recomputed once since: the episode hash
+    for the held-out route split (issue 15 item 4b: residential's ego routes never take the 11 held-out junction
+    movements, so its episodes are drawn anew); the raster hash is unchanged."""
     from human_oracle.scripted import DriverConfig, ScriptedDriver
     from iddqn_sumo.env import DrivingEnv
 
@@ -163,7 +139,7 @@ def test_residential_is_byte_identical_to_before_issue_15() -> None:
                     break
     finally:
         env.close()
-    assert h.hexdigest() == "219aaaef2637f67efd4736a2001c250aa76afdcd015cce5de8d466c6ceae0c2b"
+    assert h.hexdigest() == "de74f2792660e72504d97d4d836c7d407278ceebb7d06170f312bd4b576bbeb7"
 
 
 @pytest.mark.sumo
