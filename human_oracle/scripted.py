@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 
 from iddqn_sumo.config import EgoConfig, ObsConfig, check
-from iddqn_sumo.dynamics import steer_deg_to_action
+from iddqn_sumo.dynamics import action_to_steer_deg, steer_deg_to_action
 from iddqn_sumo.feasibility import OnRoad
 
 from .avoid import Pursuit, choose_target, frenet, half_extent_across, with_origin
@@ -63,6 +63,10 @@ ROAD_MARGIN_M = 0.5
 """Road the avoidance wants beyond each side of the car when it shifts (m)."""
 """Time the car needs to move to a new lateral offset, in the avoidance's prediction (s)."""
 """Lateral aim offsets tried by the avoidance, in order of preference (m, positive = left)."""
+
+
+NOISE_BODY_MARGIN_M_PER_DEG = 0.1
+"""With ``control = 'plan'``, a noisy driver plans with its body grown by this much per degree of steering noise (m)."""
 
 
 @dataclass(frozen=True)
@@ -139,15 +143,18 @@ class ScriptedDriver(HumanPolicy):
         self.cfg = config or DriverConfig()
         self.ego = ego or EgoConfig()
         # road: the map 'plan' plans on (world points -> on the road?, e.g. DrivingEnv.on_road); none: as 'pursuit'
-        self._turns = TurnPlanner(self.ego, step_length_s, road) if road is not None else None
+        delay_steps = int(round(self.cfg.reaction_delay_s * (1.0 - self.cfg.skill) / step_length_s))
+        margin = NOISE_BODY_MARGIN_M_PER_DEG * self.cfg.steer_noise_deg * (1.0 - self.cfg.skill)
+        self._turns = TurnPlanner(self.ego, step_length_s, road, delay_steps, margin) if road is not None else None
         self.obs_cfg = obs
         self.dt = step_length_s
-        delay_steps = int(round(self.cfg.reaction_delay_s * (1.0 - self.cfg.skill) / step_length_s))
         self._seen: deque[tuple[dict[str, Any], dict[str, Any]]] = deque(maxlen=delay_steps + 1)
         self._rng = np.random.default_rng(self.cfg.seed)
         self._offset = 0.0
         self._aim = 0.0
         self._pending: tuple[float, float] | None = None
+        self._lag = 0
+        """How many steps old what the driver acts on now is (its reaction delay; fewer at an episode's start)."""
 
     @classmethod
     def for_env(cls, config: DriverConfig | None, env: Any) -> ScriptedDriver:
@@ -173,13 +180,17 @@ class ScriptedDriver(HumanPolicy):
         """The action this driver takes now."""
         self._seen.append((obs, info))
         obs_d, info_d = self._seen[0]  # what it saw reaction_delay ago
+        self._lag = len(self._seen) - 1
         steer = self.steer_deg(obs_d, info_d)
         noise = self.cfg.steer_noise_deg * (1.0 - self.cfg.skill)
         if noise > 0:
             steer += float(self._rng.normal(0.0, noise))
         if self.cfg.wrong_fraction > 0 and self._rng.random() < self.cfg.wrong_fraction:
             steer = -math.copysign(self.ego.max_steer_deg, steer)  # a deliberately poor action: the wrong way
-        return steer_deg_to_action(steer, self.ego)
+        action = steer_deg_to_action(steer, self.ego)
+        if self._turns is not None:
+            self._turns.issued(action_to_steer_deg(action, self.ego))
+        return action
 
     def steer_deg(self, obs: dict[str, np.ndarray], info: dict[str, Any]) -> float:
         """The noise-free steering angle for what is seen in (obs, info) (deg)."""
@@ -199,7 +210,7 @@ class ScriptedDriver(HumanPolicy):
             if not self.cfg.avoid:
                 obstacles = obstacles[:0]
             threat = bool(len(obstacles)) and self._clearance(0.0, obstacles, path, speed) < PLAN_THREAT_M
-            planned = self._turns.steer_deg(path, info, obstacles, threat)
+            planned = self._turns.steer_deg(path, info, obstacles, threat, self._lag)
             if planned is not None:
                 return planned
         if self.cfg.control in ("pursuit", "plan"):

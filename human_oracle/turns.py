@@ -8,15 +8,26 @@ a turn* (:func:`iddqn_sumo.feasibility.plan_path`: breadth-first over the env's 
 model) from the car's real state, with the car's body checked against the road map and against the obstacles on
 their predicted tracks (:func:`_discs`), and the driver steers the plan's commands for :data:`EXECUTE_S`, then looks
 again (and keeps planning until the car is lined up with the route). The motion model is the env's, so the car
-follows a plan exactly unless something else (noise, a reaction delay, an obstacle that moves otherwise than
-predicted) disturbs it. Where no plan reaches the end of the route ahead, and everywhere else, the driver steers by
-pure pursuit with its usual avoidance.
+follows a plan exactly unless something disturbs it. An imperfect driver disturbs it, and a plan through a tight
+corner leaves no room for that, so the planner closes the loop like a driver who knows what it did:
+
+* **reaction delay**: what the driver sees is ``lag`` steps old; it plans from that state carried forward with the
+  steering it has commanded since (:meth:`TurnPlanner.issued`), not from the stale state itself;
+* **noise, wrong actions**: every step it compares the pose it sees with the pose the plan predicted for that
+  moment, and plans again when they differ by more than :data:`REPLAN_M` or :data:`REPLAN_RAD`; and a noisy driver
+  plans with its body grown by ``body_margin_m`` on every side where such a plan exists (a plan that uses the
+  whole road leaves no room for a wobble), else with its true body.
+
+A driver without delay and noise follows its plans exactly, so neither ever acts for it. Where no plan reaches the
+end of the route ahead, and everywhere else, the driver steers by pure pursuit with its usual avoidance.
 """
 
 from __future__ import annotations
 
 import math
 from collections import deque
+from dataclasses import replace
+from itertools import product
 from typing import Any
 
 import numpy as np
@@ -29,6 +40,7 @@ from iddqn_sumo.feasibility import (
     TurnLimits,
     plan_path,
     smoothed_curvature,
+    step_many,
 )
 from iddqn_sumo.geometry import local_to_world
 
@@ -44,28 +56,66 @@ ALIGNED_M = 0.5
 ALIGNED_RAD (rad) and lateral error below ALIGNED_M (m); pursuit from a skewed exit leaves a 3.2 m lane."""
 EXECUTE_S = 1.5
 """How long the driver follows a plan before it plans again (s)."""
+REPLAN_M = 0.08
+REPLAN_RAD = math.radians(2.0)
+"""A plan is dropped, and the driver plans again, when the pose it sees is this far (m) or this much turned (rad)
+from the pose the plan predicted for that moment (noise or a wrong action pushed the car off it)."""
 
 
 class TurnPlanner:
     """Plans and replays the steering through tight turns and round obstacles for one car."""
 
-    def __init__(self, ego: EgoConfig, dt: float, road: OnRoad) -> None:
+    def __init__(
+        self, ego: EgoConfig, dt: float, road: OnRoad, delay_steps: int = 0, body_margin_m: float = 0.0
+    ) -> None:
         self.limits = TurnLimits.from_ego(ego, dt)
+        grown = replace(self.limits, car_width_m=ego.width_m + 2 * body_margin_m,
+                        car_length_m=ego.length_m + 2 * body_margin_m)  # fmt: skip
+        self._bodies = (grown, self.limits) if body_margin_m > 0 else (self.limits,)
         self.road = road
         self.dt = dt
         self._plan: deque[float] = deque()
         self._after_plan = False
         self._horizon = int(round(OBSTACLE_HORIZON_S / dt))
+        self._issued: deque[float] = deque(maxlen=max(1, delay_steps))
+        self._expected: deque[tuple[float, float, float]] = deque()
+        """Poses (x, y, yaw) the plan predicts for the next states the driver will see, oldest first."""
+        self._to_skip = 0
+        """States still to be seen that predate the plan (the reaction delay's, at its start)."""
 
     def reset(self) -> None:
         self._plan.clear()
+        self._expected.clear()
+        self._issued.clear()
         self._after_plan = False
+        self._to_skip = 0
+
+    def issued(self, steer_deg: float) -> None:
+        """The driver commanded ``steer_deg`` this step (what the env executes: noise and wrong actions included)."""
+        self._issued.append(steer_deg)
+
+    def _on_plan(self, info: dict[str, Any]) -> bool:
+        """Whether the pose now seen is where the plan said it would be (always, with no plan running)."""
+        if self._to_skip > 0:
+            self._to_skip -= 1
+            return True
+        if not self._expected:
+            return True
+        ex, ey, eyaw = self._expected.popleft()
+        x, y, yaw = (float(v) for v in info["ego_pose"])
+        turned = abs(math.remainder(yaw - eyaw, math.tau))
+        return math.hypot(x - ex, y - ey) <= REPLAN_M and turned <= REPLAN_RAD
 
     def steer_deg(
-        self, route_ahead: np.ndarray, info: dict[str, Any], obstacles: np.ndarray, threat: bool
+        self, route_ahead: np.ndarray, info: dict[str, Any], obstacles: np.ndarray, threat: bool, lag: int = 0
     ) -> float | None:
         """The planned command now (deg), or None where neither a tight turn nor a ``threat`` (an obstacle the
-        route does not clear) is ahead, or no plan reaches the end of the route ahead."""
+        route does not clear) is ahead, or no plan reaches the end of the route ahead. ``info`` is what the driver
+        sees, ``lag`` steps old (its reaction delay); the commands it issued since come from :meth:`issued`."""
+        if not self._on_plan(info):
+            self._plan.clear()
+            self._expected.clear()
+            self._to_skip = 0
         if self._plan:
             return self._plan.popleft()
         near = route_ahead[route_ahead[:, 0] < TRIGGER_M]
@@ -80,19 +130,35 @@ class TurnPlanner:
             return None
         x, y, yaw = (float(v) for v in info["ego_pose"])
         world = local_to_world(np.vstack([[0.0, 0.0], route_ahead]), x, y, yaw)
-        start = (x, y, yaw, float(info["speed_kmh"]) / 3.6, math.radians(float(info["steer_deg"])))
+        seen = (x, y, yaw, float(info["speed_kmh"]) / 3.6, math.radians(float(info["steer_deg"])))
+        since = list(self._issued)[len(self._issued) - lag :] if lag > 0 else []
+        start = self._roll(seen, [math.radians(a) for a in since])[-1]
         self._after_plan = True
         plan = None
-        for scale in MARGIN_SCALES if len(obstacles) else (0.0,):
-            discs = _discs(obstacles, route_ahead, (x, y, yaw), self._horizon, self.dt, scale)
-            plan = plan_path(world, start, self.limits, self.road, obstacles=discs)
+        for scale, body in product(MARGIN_SCALES if len(obstacles) else (0.0,), self._bodies):
+            discs = _discs(obstacles, route_ahead, (x, y, yaw), self._horizon + lag, self.dt, scale)
+            if discs is not None and lag > 0:  # the tracks start when the driver saw them; the plan starts now
+                discs = MovingDiscs(discs.track[lag:], discs.radius)
+            plan = plan_path(world, start, body, self.road, obstacles=discs)
             if plan is not None:
                 break
         if plan is None:
             return None
         steps = max(1, int(round(EXECUTE_S / self.dt)))
         self._plan.extend(math.degrees(float(a)) for a in plan[:steps])
+        # the poses it will see from now on: lag more of the past, then those the plan predicts
+        self._expected = deque((s[0], s[1], s[2]) for s in self._roll(start, list(plan[:steps]))[1:])
+        self._to_skip = lag
         return self._plan.popleft()
+
+    def _roll(
+        self, state: tuple[float, float, float, float, float], commands: list[float]
+    ) -> list[tuple[float, float, float, float, float]]:
+        """``state`` and the states after each of ``commands`` (rad), by the env's motion model."""
+        out = [state]
+        for c in commands:
+            out.append(tuple(float(v) for v in step_many(*out[-1], c, self.limits)))  # type: ignore[arg-type]
+        return out
 
 
 MARGIN_M = {1: 0.3, 2: 0.2, 3: 0.3}

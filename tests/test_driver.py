@@ -1,8 +1,8 @@
 """Acceptance: the roads are drivable with 33 angles at 32-40 km/h, and crashes are detected.
 
-The scripted driver (its default steering, 'plan', on the env's road map) at its best skill must finish >= 90 % of 20 seeded episodes with success (return > 1000) and no
-crash on each network; a uniformly random policy must crash in >= 95 % of episodes. Episodes are seeded, so the
-outcome is reproducible (same seed, same config -> same returns).
+The scripted driver (its default steering, 'plan', on the env's road map) at its best skill must finish >= 90 % of
+20 seeded episodes with success (return > 1000) and no crash on each network; a uniformly random policy must crash
+in >= 95 % of episodes. Episodes are seeded, so the outcome is reproducible (same seed, same config -> same returns).
 """
 
 from __future__ import annotations

@@ -116,3 +116,37 @@ def test_plan_without_a_road_map_steers_as_pursuit(control: str) -> None:
     plain = ScriptedDriver(DriverConfig(avoid=False), ego=EGO)
     other = ScriptedDriver(DriverConfig(avoid=False, control=control), ego=EGO)
     assert other.act(obs, info) == plain.act(obs, info)
+
+
+def _seen(s: dynamics.EgoState, route: np.ndarray) -> dict:
+    """What the env would report of state ``s`` on ``route``: the route ahead (ego frame, 40 m), pose, speed,
+    wheel angle and the route-relative errors."""
+    from iddqn_sumo.geometry import world_to_local
+
+    i = int(np.argmin(np.hypot(route[:, 0] - s.x, route[:, 1] - s.y)))
+    j = min(i + 1, len(route) - 1)
+    seg = route[j] - route[max(j - 1, 0)]
+    route_yaw = math.atan2(seg[1], seg[0])
+    local = world_to_local(route[i + 1 : i + 41], s.x, s.y, s.yaw)
+    lat = world_to_local(route[i : i + 1], s.x, s.y, route_yaw)[0, 1]
+    return {"route_ahead": local, "ego_pose": np.array([s.x, s.y, s.yaw]), "speed_kmh": s.speed * 3.6,
+            "steer_deg": math.degrees(s.steer), "heading_error_rad": math.remainder(s.yaw - route_yaw, math.tau),
+            "lateral_error_m": float(lat), "obstacles": np.zeros((0, 8))}  # fmt: skip
+
+
+@pytest.mark.parametrize("skill", [1.0, 0.75, 0.5])
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_an_imperfect_driver_still_takes_the_planned_corner(skill: float, seed: int) -> None:
+    """Reaction delay (1-2 steps) and steering noise (1.5-3 deg) push the car off an open-loop plan, and a plan
+    through a corner leaves no room for that: the planner carries its stale view forward with the commands it gave
+    and plans again when the car leaves the plan, so the body stays on the road and the car ends on the north road."""
+    route, on_road = corner_road(width=6.0)
+    drv = ScriptedDriver(DriverConfig(skill=skill, seed=seed, avoid=False), ego=EGO, step_length_s=DT, road=on_road)
+    s = dynamics.EgoState(-20.0, -1.5, 0.0, 38 / 3.6, 0.0)
+    states = []
+    for _ in range(110):
+        a = drv.act({}, _seen(s, route))
+        s = dynamics.step(s, math.radians(dynamics.action_to_steer_deg(a, EGO)), DT, EGO)
+        states.append(s)
+    assert body_on_road(states, on_road)
+    assert states[-1].y > 20 and abs(states[-1].x - 61.5) < 1.5, (states[-1].x, states[-1].y)
