@@ -76,6 +76,10 @@ def run_probe(env: Any, probe: Probe, seeds: Sequence[int], control: str = DEFAU
         "crash_rate": crashes / n,
         "return_mean": sum(returns) / n,
         "outcomes": dict(sorted(counts.items())),
+        "control": probe.control or control,
+        "per_episode": [
+            {"seed": int(s), "outcome": o, "return": r} for s, o, r in zip(seeds, outcomes, returns, strict=True)
+        ],
     }
 
 
