@@ -199,8 +199,10 @@ def test_weaker_probes_do_worse_on_coastal_than_on_residential() -> None:
 
 @pytest.mark.sumo
 def test_scripted_driver_on_the_new_networks_ci_tier() -> None:
-    """The cheap version of the two slow tests above: 8 seeded episodes (it fails if the networks become
-    undrivable, or if skill 0.5 stops doing worse on coastal)."""
+    """The CI tier of the two slow tests above: skill 1 on 8 seeded episodes (it fails if the networks become
+    undrivable), and issue 15's acceptance that skill 0.5 does worse on coastal than on residential on the 20 seeded
+    episodes it is stated on. 8 episodes cannot tell them apart: on seeds 0-7 both finish 3/8 with the plan driver
+    (and 0.375 both with the pursuit, after the route split), against 8/20 and 11/20 on seeds 0-19."""
     for scenario in ("coastal", "mountain"):
         assert _rates(scenario, 8, ("skill1",))["skill1"] >= 0.75, scenario
-    assert _rates("coastal", 8, ("skill0.5",))["skill0.5"] < _rates("residential", 8, ("skill0.5",))["skill0.5"]
+    assert _rates("coastal", 20, ("skill0.5",))["skill0.5"] < _rates("residential", 20, ("skill0.5",))["skill0.5"]
