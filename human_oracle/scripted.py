@@ -6,17 +6,18 @@ the same interface, ``act(obs, info) -> int``, returning one of the env's discre
 The driver reads what a human sees of the road: the route ahead (``info['route_ahead']``, ego frame), nearby
 obstacles (``info['obstacles']``) and the drivable-area channel of the newest raster frame (``obs['image']``).
 
-* **Pure pursuit** (``control = 'pursuit'``, the default; Coulter 1992): aim at the route point
+* **Pure pursuit** (``control = 'pursuit'``; Coulter 1992; the default until 15 Dec 2026): aim at the route point
   ``lookahead_s * speed`` metres ahead of the rear axle, steer ``delta = atan(2 L sin(alpha) / l_d)``. It cuts the
   inside of tight (80-90 degree) junction corners at 32-40 km/h.
 * **Search** (``control = 'search'``; issue 16): a short search over the env's actions with the env's bicycle model
   that keeps the car's outline on the drivable area it sees while following the aim path
   (:mod:`human_oracle.search`). Measured better on city nets and worse on mountain (docs/scenarios.md, section 6).
-* **Planned turns and avoidance** (``control = 'plan'``; issue 16): pure pursuit, except where a bend ahead is
-  tighter than the route sampler's quick check accepts or an obstacle comes near the route: there the driver runs the
-  route sampler's own feasibility search from the car's real state on the road map (``road``, e.g.
+* **Planned turns and avoidance** (``control = 'plan'``, the default; issue 16): pure pursuit, except where a bend
+  ahead is tighter than the route sampler's quick check accepts or an obstacle comes near the route: there the driver
+  runs the route sampler's own feasibility search from the car's real state on the road map (``road``, e.g.
   ``DrivingEnv.on_road``), with its body and the predicted obstacles checked, and steers the plan
-  (:mod:`human_oracle.turns`). Without a road map it steers as 'pursuit'.
+  (:mod:`human_oracle.turns`). Without a road map it steers as 'pursuit'; :meth:`ScriptedDriver.for_env` passes
+  the env's own.
 * **Avoidance**: the driver predicts every obstacle at constant velocity over ``horizon_s`` and, if one would come
   within the car's corridor, shifts its aim sideways to the smallest lateral offset (from a fixed list) whose
   corridor stays clear and on drivable ground; it returns to the route once clear (``avoid_model = 'offsets'``, the
@@ -40,7 +41,7 @@ from typing import Any
 import numpy as np
 
 from iddqn_sumo.config import EgoConfig, ObsConfig, check
-from iddqn_sumo.dynamics import steer_deg_to_action
+from iddqn_sumo.dynamics import action_to_steer_deg, steer_deg_to_action
 from iddqn_sumo.feasibility import OnRoad
 
 from .avoid import Pursuit, choose_target, frenet, half_extent_across, with_origin
@@ -64,6 +65,10 @@ ROAD_MARGIN_M = 0.5
 """Lateral aim offsets tried by the avoidance, in order of preference (m, positive = left)."""
 
 
+NOISE_BODY_MARGIN_M_PER_DEG = 0.1
+"""With ``control = 'plan'``, a noisy driver plans with its body grown by this much per degree of steering noise (m)."""
+
+
 @dataclass(frozen=True)
 class DriverConfig:
     """The scripted driver's behaviour."""
@@ -74,12 +79,12 @@ class DriverConfig:
     """Reaction delay at skill 0 (s)."""
     steer_noise_deg: float = 6.0
     """Standard deviation of the steering noise at skill 0 (deg)."""
-    control: str = field(default="pursuit", metadata={"omit_default": True})
-    """How it steers along its aim path: 'pursuit' (pure pursuit; cuts tight junction corners), 'plan' (pursuit, with
-    tight turns and obstacles planned by the feasibility search on the road map, :mod:`human_oracle.turns`; needs
-    the driver's ``road``) or 'search' (a short search over the actions with the env's bicycle model,
-    :mod:`human_oracle.search`). Issue 16, docs/scenarios.md section 7: 'plan' is opt-in until measured as the
-    default."""
+    control: str = field(default="plan", metadata={"saved_default": "pursuit"})
+    """How it steers along its aim path: 'plan' (pure pursuit, with tight turns and obstacles planned by the
+    feasibility search on the road map, :mod:`human_oracle.turns`; needs the driver's ``road``, without one it
+    steers as 'pursuit'), 'pursuit' (pure pursuit alone; cuts tight junction corners; the default until 15 Dec 2026,
+    so a saved config without this key means it) or 'search' (a short search over the actions with the env's
+    bicycle model, :mod:`human_oracle.search`). Issue 16, docs/scenarios.md section 7."""
     search_horizon_s: float = field(default=2.4, metadata={"omit_default": True})
     """How far ahead the search predicts each plan (s)."""
     lookahead_s: float = 0.7
@@ -138,15 +143,25 @@ class ScriptedDriver(HumanPolicy):
         self.cfg = config or DriverConfig()
         self.ego = ego or EgoConfig()
         # road: the map 'plan' plans on (world points -> on the road?, e.g. DrivingEnv.on_road); none: as 'pursuit'
-        self._turns = TurnPlanner(self.ego, step_length_s, road) if road is not None else None
+        delay_steps = int(round(self.cfg.reaction_delay_s * (1.0 - self.cfg.skill) / step_length_s))
+        margin = NOISE_BODY_MARGIN_M_PER_DEG * self.cfg.steer_noise_deg * (1.0 - self.cfg.skill)
+        self._turns = TurnPlanner(self.ego, step_length_s, road, delay_steps, margin) if road is not None else None
         self.obs_cfg = obs
         self.dt = step_length_s
-        delay_steps = int(round(self.cfg.reaction_delay_s * (1.0 - self.cfg.skill) / step_length_s))
         self._seen: deque[tuple[dict[str, Any], dict[str, Any]]] = deque(maxlen=delay_steps + 1)
         self._rng = np.random.default_rng(self.cfg.seed)
         self._offset = 0.0
         self._aim = 0.0
         self._pending: tuple[float, float] | None = None
+        self._lag = 0
+        """How many steps old what the driver acts on now is (its reaction delay; fewer at an episode's start)."""
+
+    @classmethod
+    def for_env(cls, config: DriverConfig | None, env: Any) -> ScriptedDriver:
+        """The driver for an open :class:`~iddqn_sumo.env.DrivingEnv`: its car, raster, step length and road map
+        (what 'plan' plans on)."""
+        c = env.cfg
+        return cls(config, ego=c.ego, obs=c.obs, step_length_s=c.sim.step_length_s, road=env.on_road)
 
     def reset(self, seed: int | None = None) -> None:
         """Forget the past (call at every episode start); ``seed`` reseeds the noise."""
@@ -165,13 +180,17 @@ class ScriptedDriver(HumanPolicy):
         """The action this driver takes now."""
         self._seen.append((obs, info))
         obs_d, info_d = self._seen[0]  # what it saw reaction_delay ago
+        self._lag = len(self._seen) - 1
         steer = self.steer_deg(obs_d, info_d)
         noise = self.cfg.steer_noise_deg * (1.0 - self.cfg.skill)
         if noise > 0:
             steer += float(self._rng.normal(0.0, noise))
         if self.cfg.wrong_fraction > 0 and self._rng.random() < self.cfg.wrong_fraction:
             steer = -math.copysign(self.ego.max_steer_deg, steer)  # a deliberately poor action: the wrong way
-        return steer_deg_to_action(steer, self.ego)
+        action = steer_deg_to_action(steer, self.ego)
+        if self._turns is not None:
+            self._turns.issued(action_to_steer_deg(action, self.ego))
+        return action
 
     def steer_deg(self, obs: dict[str, np.ndarray], info: dict[str, Any]) -> float:
         """The noise-free steering angle for what is seen in (obs, info) (deg)."""
@@ -191,7 +210,7 @@ class ScriptedDriver(HumanPolicy):
             if not self.cfg.avoid:
                 obstacles = obstacles[:0]
             threat = bool(len(obstacles)) and self._clearance(0.0, obstacles, path, speed) < PLAN_THREAT_M
-            planned = self._turns.steer_deg(path, info, obstacles, threat)
+            planned = self._turns.steer_deg(path, info, obstacles, threat, self._lag)
             if planned is not None:
                 return planned
         if self.cfg.control in ("pursuit", "plan"):

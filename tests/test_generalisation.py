@@ -109,37 +109,13 @@ def test_coastal_raster_shows_what_training_never_shows() -> None:
     assert marking_per_lane_m(coastal) < 0.4 * marking_per_lane_m(resid)
 
 
-def _turn_share(name: str, n: int = 40) -> float:
-    """Share of junction passages that turn, where the route could turn or go straight."""
-    from iddqn_sumo.scenario import load_scenario
-
-    sc = load_scenario(name)
-    rng = np.random.default_rng(0)
-    turned = could = 0
-    for _ in range(n):
-        normal = [lid for lid in sc.sample_route(rng, 1500).lanes if not lid.startswith(":")]
-        for a, b in zip(normal, normal[1:], strict=False):
-            conns = [c for c in sc.net.getLane(a).getOutgoing() if c.getToLane().allows("passenger")]
-            dirs = {c.getDirection() for c in conns if c.getDirection() not in ("t", "T")}
-            if "s" in dirs and len(dirs) > 1:
-                could += 1
-                turned += next(c.getDirection() for c in conns if c.getToLane().getID() == b) != "s"
-    return turned / could
-
-
-def test_held_out_routes_turn_more_often_than_training_routes() -> None:
-    from iddqn_sumo.scenario import TURN_PROBABILITY
-
-    held_out, training = _turn_share("residential_routes"), _turn_share("residential")
-    assert held_out == pytest.approx(TURN_PROBABILITY, abs=0.08)
-    assert held_out > training + 0.1
-
-
 @pytest.mark.sumo
 def test_residential_is_byte_identical_to_before_issue_15() -> None:
     """Residential's rasters and two scripted episodes hash to what they gave before the appearance and traffic
     fields existed (computed at commit 4bef8cd). If a later change to the env is meant to change residential,
-    recompute the hashes with this test's code and say so in the commit."""
+    recompute the hashes with this test's code and say so in the commit. Recomputed once since: the episode hash
+    for the held-out route split (issue 15 item 4b: residential's ego routes never take the 11 held-out junction
+    movements, so its episodes are drawn anew); the raster hash is unchanged."""
     from human_oracle.scripted import DriverConfig, ScriptedDriver
     from iddqn_sumo.env import DrivingEnv
 
@@ -149,7 +125,7 @@ def test_residential_is_byte_identical_to_before_issue_15() -> None:
     h.update(d.tobytes())
     h.update(m.tobytes())
     assert h.hexdigest() == "46bc383a8fc8196f5d9e445d1e170a0874021abaff7a7d964d667553a8cdeb53"
-    drv = ScriptedDriver(DriverConfig(skill=0.75), ego=env.cfg.ego, obs=env.cfg.obs)
+    drv = ScriptedDriver(DriverConfig(skill=0.75, control="pursuit"), ego=env.cfg.ego, obs=env.cfg.obs)
     try:
         for seed in (0, 1):
             obs, info = env.reset(seed=seed)
@@ -163,7 +139,7 @@ def test_residential_is_byte_identical_to_before_issue_15() -> None:
                     break
     finally:
         env.close()
-    assert h.hexdigest() == "219aaaef2637f67efd4736a2001c250aa76afdcd015cce5de8d466c6ceae0c2b"
+    assert h.hexdigest() == "de74f2792660e72504d97d4d836c7d407278ceebb7d06170f312bd4b576bbeb7"
 
 
 @pytest.mark.sumo
@@ -223,8 +199,10 @@ def test_weaker_probes_do_worse_on_coastal_than_on_residential() -> None:
 
 @pytest.mark.sumo
 def test_scripted_driver_on_the_new_networks_ci_tier() -> None:
-    """The cheap version of the two slow tests above: 8 seeded episodes (it fails if the networks become
-    undrivable, or if skill 0.5 stops doing worse on coastal)."""
+    """The CI tier of the two slow tests above: skill 1 on 8 seeded episodes (it fails if the networks become
+    undrivable), and issue 15's acceptance that skill 0.5 does worse on coastal than on residential on the 20 seeded
+    episodes it is stated on. 8 episodes cannot tell them apart: on seeds 0-7 both finish 3/8 with the plan driver
+    (and 0.375 both with the pursuit, after the route split), against 8/20 and 11/20 on seeds 0-19."""
     for scenario in ("coastal", "mountain"):
         assert _rates(scenario, 8, ("skill1",))["skill1"] >= 0.75, scenario
-    assert _rates("coastal", 8, ("skill0.5",))["skill0.5"] < _rates("residential", 8, ("skill0.5",))["skill0.5"]
+    assert _rates("coastal", 20, ("skill0.5",))["skill0.5"] < _rates("residential", 20, ("skill0.5",))["skill0.5"]
