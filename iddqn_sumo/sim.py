@@ -30,6 +30,8 @@ from .config import EgoConfig, SimConfig
 from .errors import SimulationError, SumoFault
 from .geometry import FloatArray, box_corners, sumo_angle_to_yaw
 
+SIGNAL_STREAM = 0x516E
+"""Second word of the seed of the signals' start state (a stream apart from the env's draws)."""
 EGO_ID = "ego"
 EGO_TYPE = "ego_t"
 BG_TYPE = "bg_t"
@@ -196,11 +198,32 @@ class SumoSim:
             except Exception as e:  # libsumo raises its own TraCIException / FatalTraCIError
                 self.close()
                 raise SimulationError(f"SUMO failed on {self.net_file}: {e}") from None
+        try:
+            self._set_signals(seed)
+        except Exception as e:
+            self.close()
+            raise SumoFault(f"SUMO failed while setting the signals: {str(e) or type(e).__name__}") from e
         self._bg_ids = []
         self._held = set()
         self._episode += 1
         self._n_added = 0
         self._added = {}
+
+    def _set_signals(self, seed: int) -> None:
+        """Put every traffic light at a point of its cycle drawn from ``seed`` alone (a phase, and how much of it is
+        left), so that an episode does not depend on how long the episodes before it ran in this simulation."""
+        s = self._sumo
+        ids = s.trafficlight.getIDList()
+        if not ids:
+            return
+        rng = np.random.default_rng((int(seed), SIGNAL_STREAM))
+        for tl in sorted(ids):
+            program = s.trafficlight.getProgram(tl)
+            logic = next(g for g in s.trafficlight.getAllProgramLogics(tl) if g.programID == program)
+            phases = logic.phases
+            k = int(rng.integers(len(phases)))
+            s.trafficlight.setPhase(tl, k)
+            s.trafficlight.setPhaseDuration(tl, float(rng.uniform(0.0, phases[k].duration)))
 
     def restart(self, seed: int) -> None:
         """Close the simulation (whatever state a fault left it in) and start it afresh with ``--seed seed``."""

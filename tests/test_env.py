@@ -233,3 +233,38 @@ def test_gui_option_runs_sumo_gui_through_traci() -> None:
     env = DrivingEnv("residential", preset="tiny", gui=True)
     assert env.cfg.sim.gui is True
     env.close()
+
+
+def _obstacle_hash(env: DrivingEnv, seed: int, steps: int) -> str:
+    """Hash of what the car sees of the traffic over an episode's first ``steps`` steps, steered by the pursuit."""
+    import hashlib
+
+    from human_oracle.scripted import DriverConfig, ScriptedDriver
+
+    driver = ScriptedDriver.for_env(DriverConfig(control="pursuit"), env)
+    obs, info = env.reset(seed=seed)
+    driver.reset(seed=seed)
+    h = hashlib.sha256()
+    for _ in range(steps):
+        obs, _, term, trunc, info = env.step(driver.act(obs, info))
+        h.update(np.asarray(info["obstacles"]).tobytes())
+        if term or trunc:
+            break
+    return h.hexdigest()
+
+
+def test_an_episode_on_a_net_with_signals_does_not_depend_on_the_episodes_before_it(
+    tmp_path_factory: pytest.TempPathFactory,
+) -> None:
+    """The signals' phases are drawn from the episode's seed, not left where the last episode's end put them
+    (issue 16: the city nets have signals; episode seeds, e.g. probes', must mean the same episode in any order)."""
+    from tests.helpers import built_citynets
+
+    net = built_citynets(tmp_path_factory)["district"]
+    env = DrivingEnv(str(net), preset="fast")  # the fast preset's traffic meets the signals within 300 steps
+    try:
+        first = _obstacle_hash(env, 5, 300)
+        _obstacle_hash(env, 3, 137)  # an episode of another length moves the simulation's clock on
+        assert _obstacle_hash(env, 5, 300) == first
+    finally:
+        env.close()
