@@ -58,3 +58,36 @@ def test_the_diagnosis_finds_the_way_the_pursuit_missed(grid: Path) -> None:
     assert row["outcome"] == "offroad", row
     assert row["way_1s_before"]["within_3.5m"], row
     assert abs(row["route_turn_deg_around_crash"]) > 60, row
+
+
+def test_the_diagnosis_describes_the_car_it_hit() -> None:
+    """A vehicle crash's row names the other car's place, heading, speed and its turn over the last second, the
+    same car matched by where it was (here one circling left at 20 deg/s, 8 m/s, 3 m ahead and 2 m to the right)."""
+    import math
+
+    import numpy as np
+
+    from sumo_scenarios.driver_diagnosis import _other_vehicle
+
+    def table(pose: tuple[float, float, float], heading: float, wx: float, wy: float) -> np.ndarray:
+        x, y, yaw = pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        lx, ly = (wx - x) * c + (wy - y) * s, -(wx - x) * s + (wy - y) * c
+        vx, vy = 8.0 * math.cos(heading), 8.0 * math.sin(heading)
+        car = [lx, ly, heading - yaw, vx * c + vy * s, -vx * s + vy * c, 4.5, 1.8, 1]
+        animal = [lx - 1.0, ly, 0.0, 0.0, 0.0, 0.5, 0.5, 3]  # nearer, but not a vehicle
+        return np.array([animal, car, [0.0] * 8])
+
+    rate, r = math.radians(20.0), 8.0 / math.radians(20.0)  # the other car's yaw rate and radius
+    pose_now, pose_then = (10.0, 0.0, 0.1), (0.0, 0.0, 0.1)
+    h_now = 0.4
+    cx, cy = 13.0 - r * math.sin(h_now), -2.0 + r * math.cos(h_now)  # its circle's centre
+    h_then = h_now - rate * 1.0
+    then = table(pose_then, h_then, cx + r * math.sin(h_then), cy - r * math.cos(h_then))
+    now = table(pose_now, h_now, 13.0, -2.0)
+    row = _other_vehicle((pose_now, now), (pose_then, then), 1.0, 38.0)
+    assert row["speed_kmh"] == 29 and row["ego_speed_kmh"] == 38 and row["heading_deg"] == 17
+    assert row["turned_deg_last_1s"] == 20
+    assert (row["x_m"], row["y_m"]) == (round(float(now[1, 0]), 1), round(float(now[1, 1]), 1))
+    lost = table(pose_then, h_then, 100.0, 100.0)  # nothing where it would have been
+    assert _other_vehicle((pose_now, now), (pose_then, lost), 1.0, 38.0)["turned_deg_last_1s"] is None
