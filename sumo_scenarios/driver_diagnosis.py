@@ -101,11 +101,13 @@ def _other_vehicle(
 ) -> dict[str, Any]:
     """The nearest vehicle at a crash (``info['obstacles']`` rows with the ego's world pose, now and ``back_s``
     earlier): its ego-frame place (m), heading against the ego's (deg), speed (km/h) and turn over ``back_s`` (deg;
-    None where it cannot be matched then)."""
+    None where it cannot be matched then); empty where no vehicle is in the table."""
     from iddqn_sumo.geometry import local_to_world
 
     (pose, table), (pose0, table0) = now, then
     veh = table[table[:, 7] == 1]
+    if not len(veh):
+        return {}
     o = veh[int(np.argmin(np.hypot(veh[:, 0], veh[:, 1])))]
     c, s = math.cos(pose[2]), math.sin(pose[2])
     w = local_to_world(o[None, 0:2], *pose)[0]

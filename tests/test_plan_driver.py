@@ -91,3 +91,4 @@ def test_the_diagnosis_describes_the_car_it_hit() -> None:
     assert (row["x_m"], row["y_m"]) == (round(float(now[1, 0]), 1), round(float(now[1, 1]), 1))
     lost = table(pose_then, h_then, 100.0, 100.0)  # nothing where it would have been
     assert _other_vehicle((pose_now, now), (pose_then, lost), 1.0, 38.0)["turned_deg_last_1s"] is None
+    assert _other_vehicle((pose_now, now[[0, 2]]), (pose_then, then), 1.0, 38.0) == {}  # no vehicle seen
