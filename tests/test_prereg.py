@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 import subprocess
 from pathlib import Path
 
@@ -92,7 +93,9 @@ def test_the_file_names_the_count_the_commit_and_every_claim(tmp_path: Path) -> 
 def test_cli_refuses_a_seed_mismatch_and_never_overwrites(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     pilot = make_study(tmp_path / "pilot")
     two = tmp_path / "two_seeds.toml"  # the main study's file with 2 seeds: below the rule's floor of 5
-    two.write_text((ROOT / "studies" / "main.toml").read_text().replace("seeds = [0, 1, 2, 3, 4]", "seeds = [0, 1]"))
+    main_toml = (ROOT / "studies" / "main.toml").read_text()
+    two.write_text(re.sub(r"^seeds = \[[^\]]*\]", "seeds = [0, 1]", main_toml, count=1, flags=re.M))  # [study]'s
+    assert two.read_text() != main_toml
     out = tmp_path / "prereg.md"
     args = ["prereg", str(pilot), "--study", str(two), "--max-seeds", "8", "--out", str(out)]
     assert main(args) != 0
