@@ -53,8 +53,8 @@ def diagnose(net: str, control: str, seeds: range, preset: str = "fast") -> list
             obs, info = env.reset(seed=seed)
             driver.reset(seed=seed)
             past: deque[tuple[tuple[float, ...], int]] = deque(maxlen=int(round(max(LOOK_BACK_S) / dt)) + 1)
-            back = int(round(TURN_BACK_S / dt))
-            seen: deque[tuple[tuple[float, float, float], np.ndarray]] = deque(maxlen=back + 1)
+            turn_steps = int(round(TURN_BACK_S / dt))
+            seen: deque[tuple[tuple[float, float, float], np.ndarray]] = deque(maxlen=turn_steps + 1)
             route = env.route
             assert route is not None
             waypoints = route.waypoints
@@ -85,8 +85,8 @@ def diagnose(net: str, control: str, seeds: range, preset: str = "fast") -> list
                 a, b = t[max(i - 60, 0)], t[min(i + 60, len(t) - 1)]
                 turn = math.degrees(math.atan2(b[1], b[0]) - math.atan2(a[1], a[0]))
                 row["route_turn_deg_around_crash"] = round(float((turn + 180) % 360 - 180))
-            if row["outcome"] == "vehicle" and len(seen) > back:
-                row["other_vehicle"] = _other_vehicle(seen[-1], seen[0], back * dt, float(info["speed_kmh"]))
+            if row["outcome"] == "vehicle" and len(seen) > turn_steps:
+                row["other_vehicle"] = _other_vehicle(seen[-1], seen[0], turn_steps * dt, float(info["speed_kmh"]))
             rows.append(row)
     finally:
         env.close()
