@@ -35,9 +35,15 @@ from pathlib import Path
 
 import numpy as np
 
+JUNCTION_SHAPE: tuple[str, ...] = ("--junctions.small-radius", "4")
+"""netconvert gives junctions that "need no wide turns" (a roundabout's ring nodes among them) a 1.5 m radius, and
+with it the two lanes of a two-lane ring come within 1.6 m of each other through every junction: narrower than two
+cars side by side (``sumo_scenarios.stats.side_by_side``). The 4 m of every other junction keeps them >= 2.8 m
+apart (sumo 1.28; ``docs/networks.md``)."""
 OSM_RECIPE: tuple[str, ...] = (
     "--geometry.remove", "--roundabouts.guess", "--junctions.join", "--tls.guess-signals", "--tls.discard-simple",
     "--tls.join", "--keep-edges.by-vclass", "passenger", "--remove-edges.isolated", "--no-turnarounds",
+    *JUNCTION_SHAPE,
 )  # fmt: skip
 """The netconvert options of the OSM recipe in docs/networks.md (what a user importing a city would run)."""
 PARKING_STRIP_WIDTH_M = 2.5
@@ -290,7 +296,10 @@ def build_citynet(name: str, out_dir: Path) -> Path:
         edg = Path(f"{plain}.edg.xml")
         _add_parking_strips(edg, ways)
         # connections and lights are recomputed for the changed lanes (the recipe's joins are already in the plain XML)
-        stage2 = ("--no-turnarounds", "true", "--offset.disable-normalization", "true", "--tls.discard-simple", "true")
+        stage2 = (
+            "--no-turnarounds", "true", "--offset.disable-normalization", "true", "--tls.discard-simple", "true",
+            *JUNCTION_SHAPE,  # the plain XML keeps no junction radius: the shapes are computed again
+        )  # fmt: skip
         _netconvert(["-n", f"{plain}.nod.xml", "-e", str(edg), "-t", f"{plain}.typ.xml", *stage2, "-o", str(out)])
     return out
 

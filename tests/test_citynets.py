@@ -12,9 +12,9 @@ from tests.helpers import built_citynets
 
 # Changing a generator changes these on purpose: the driver acceptance numbers in docs/scenarios.md belong to them.
 CHECKSUMS = {
-    "grid_quarter": "b682315bb689e120e5b8b977dd805f511c52ab48d18e0e5c69371c202449c2c5",
-    "district": "253e7c9854f78b2c1a5e6f8402256a739f4c4b1c75e31f3c9931afd4b71155f0",
-    "large_town": "6a19962be32f42d8294d0dad4775d28ad918bb1b4adb55073902231a19b166a5",
+    "grid_quarter": "642c1dfbdb2d02d2e905d3f804da407457cd4d79014b37cae8cef0a08e3c1b6c",
+    "district": "a5bd7dde4233e3d445d5ee14152bbe2beb2bd475ff06ef83a62c2addaa0aef64",
+    "large_town": "977e8fa8d906f7416cb796c2eccd0573068d14c60fa880462df01609eb9e0a63",
 }
 
 
@@ -53,3 +53,38 @@ def test_the_cache_reuses_a_built_network(built: dict[str, Path]) -> None:
     path = built["grid_quarter"]
     mtime = path.stat().st_mtime_ns
     assert citynets.citynet("grid_quarter", path.parent.parent) == path and path.stat().st_mtime_ns == mtime
+
+
+def test_no_two_lanes_side_by_side_in_a_junction_are_narrower_than_two_cars(built: dict[str, Path]) -> None:
+    from sumo_scenarios.stats import SIDE_BY_SIDE_MIN_M, side_by_side
+
+    for name, path in built.items():
+        pairs = side_by_side(str(path))
+        assert pairs and pairs[0].gap_m >= SIDE_BY_SIDE_MIN_M, (name, pairs[:3])
+    ring = [p for p in side_by_side(str(built["district"])) if p.lane_a.rsplit("_", 1)[0] in RING_JUNCTION_EDGES]
+    assert len(ring) == 4  # the roundabout's ring through its four junctions is among the pairs checked
+
+
+RING_JUNCTION_EDGES = {":1_4", ":5_4", ":9_2", ":13_4"}
+"""The district's internal edges that carry its roundabout's two ring lanes through its four junctions."""
+
+
+def test_without_the_junction_option_the_roundabout_lanes_converge(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """What the recipe's --junctions.small-radius is for (sumo 1.28): without it the district's two ring lanes come
+    within 1.6 m of each other in every junction of the roundabout, and the side-by-side check finds it."""
+    from sumo_scenarios.build import find_netconvert
+    from sumo_scenarios.stats import SIDE_BY_SIDE_MIN_M, side_by_side
+
+    try:
+        find_netconvert()
+    except RuntimeError:
+        pytest.skip("netconvert not available")
+    n = len(citynets.JUNCTION_SHAPE)
+    assert citynets.OSM_RECIPE[-n:] == citynets.JUNCTION_SHAPE
+    monkeypatch.setattr(citynets, "OSM_RECIPE", citynets.OSM_RECIPE[:-n])
+    monkeypatch.setattr(citynets, "JUNCTION_SHAPE", ())
+    pairs = side_by_side(str(citynets.build_citynet("district", tmp_path)))
+    assert {p.lane_a.rsplit("_", 1)[0] for p in pairs if p.gap_m < 1.8} == RING_JUNCTION_EDGES
+    assert all(p.gap_m < SIDE_BY_SIDE_MIN_M for p in pairs[:4])
