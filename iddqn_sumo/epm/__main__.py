@@ -376,7 +376,7 @@ def _head_reference(head_pred: Any, clf: Any, q: Any, own: Transitions, truth: d
     from .counterfactual import TRUTH_KEYS, algorithm2, compare_truth
 
     thr = cfg.classifier.threshold
-    a2 = algorithm2(head_pred, clf, q, own, cfg.horizon, light, thr, cfg.seed, cfg.ties_agree)
+    a2 = algorithm2(head_pred, clf, q, own, cfg.horizon, light, thr, cfg.seed, cfg.ties_agree, keep_frames=False)
     c = compare_truth(head_pred, clf, own, truth, a2, cfg.horizon, light, thr, cfg.seed, cfg.ties_agree)
     out = {k: c[k] for k in TRUTH_KEYS if k in c}
     out.update(agreement=float(a2["agree"].mean()), mean_agent=float(a2["epm"]["ret"].mean()))
@@ -407,10 +407,11 @@ def evaluate(args: argparse.Namespace) -> int:
     judge = _judge(cfg, state, own, paths.store)
     light, thr, step_s = tcfg.env.light, cfg.classifier.threshold, tcfg.env.sim.step_length_s
 
-    def alg2_at(n: int) -> dict[str, Any]:
-        return algorithm2(pred, clf, q, own, n, light, thr, cfg.seed, cfg.ties_agree, structured=judge)
+    def alg2_at(n: int, keep_frames: bool = False) -> dict[str, Any]:
+        return algorithm2(pred, clf, q, own, n, light, thr, cfg.seed, cfg.ties_agree, structured=judge,
+                          keep_frames=keep_frames)  # fmt: skip
 
-    alg2 = alg2_at(cfg.horizon)
+    alg2 = alg2_at(cfg.horizon, keep_frames=True)  # the gallery's predicted frames; other horizons keep none
     n = len(alg2["idx"])
     summary: dict[str, Any] = {
         "run": str(run), "horizon": cfg.horizon, "horizon_s": cfg.horizon * step_s, "models": str(paths.epm / MODELS),

@@ -71,51 +71,82 @@ def _img(a: np.ndarray, dev: torch.device) -> torch.Tensor:
     return torch.from_numpy(a).to(dev).float().div_(255.0)
 
 
+ROLLOUT_BATCH = 256
+"""Most rollout rows that go through the networks at once (rows); every step's working set (float stacks, the
+networks' activations) is bounded by it, not by the number of rows rolled."""
+
+
+def _chunks(rows: np.ndarray, size: int) -> list[np.ndarray]:
+    """``rows`` in the fewest near-equal parts of at most ``size`` (one part when they fit: the networks then see the
+    very batch they saw before batching; more parts hold at least ``size / 2`` rows each, which keeps the float
+    kernels of a large batch instead of a ragged small remainder's)."""
+    return np.array_split(rows, -(-len(rows) // size)) if len(rows) else []
+
+
+def _model_step(pred: PredictiveModel, clf: CrashClassifier, s: np.ndarray, sensors: np.ndarray, a: np.ndarray,
+                threshold: float, dev: torch.device) -> tuple[np.ndarray, ...]:  # fmt: skip
+    """One step of O and C from the clean (B, stack, 3, H, W) uint8 stacks ``s``: the next stacks (the predicted
+    frame, uint8, appended), the predicted reward (B,), next sensors (B, 6) and C's crash verdict (B,) bool."""
+    b = len(s)
+    s_t, sens_t = _img(s.reshape(b, -1, *s.shape[-2:]), dev), torch.from_numpy(sensors).to(dev)
+    f, r, sn = pred(s_t, sens_t, torch.from_numpy(a).to(dev))
+    f8 = (f * 255.0).round().clamp(0, 255).to(torch.uint8).cpu().numpy()
+    s_next = np.concatenate([s[:, 1:], f8[:, None]], axis=1)
+    logit = clf(s_t, _img(s_next.reshape(b, -1, *s.shape[-2:]), dev), sens_t, sn)
+    return s_next, r.cpu().numpy(), sn.cpu().numpy(), (torch.sigmoid(logit) > threshold).cpu().numpy()
+
+
+def _greedy(q: torch.nn.Module, frames: np.ndarray, noise: np.ndarray, light: np.ndarray, sensors: np.ndarray,
+            light_cfg: LightConfig) -> np.ndarray:  # fmt: skip
+    """argmax Q1 of clean (B, stack, 3, H, W) stacks as the agent would see them (light and noise applied)."""
+    obs = _observed(frames, noise, light, light_cfg)
+    qd = next(q.parameters()).device
+    return q(torch.from_numpy(obs).to(qd), torch.from_numpy(sensors).to(qd)).argmax(dim=1).cpu().numpy()
+
+
 @torch.no_grad()
 def epm_rollout(
     pred: PredictiveModel, clf: CrashClassifier, q: torch.nn.Module | None, tr: Transitions, idx: np.ndarray,
     first_action: np.ndarray, steps: np.ndarray, horizon: int, light_cfg: LightConfig, threshold: float, seed: int,
-    actions: np.ndarray | None = None,
+    actions: np.ndarray | None = None, keep_frames: bool = True, batch: int = ROLLOUT_BATCH,
 ) -> dict[str, np.ndarray]:  # fmt: skip
     """Roll the agent inside the models from the states s of ``idx`` for ``steps`` (<= horizon) steps each.
 
     Actions after the first are argmax Q1 of the predicted state, or ``actions[:, j]`` when given (open loop).
-    Returns the predicted sum_r_agent, crash flags, lengths, predicted clean frames and the actions taken.
+    Returns the predicted sum_r_agent, crash flags, lengths, the actions taken and (``keep_frames``) the predicted
+    clean frames, (B, horizon, 3, H, W) uint8. The rows go through the networks ``batch`` at a time, step by step
+    (the noise entries of a step are drawn for all rows at once), so the result does not depend on ``batch``.
     """
     pred.eval()
     clf.eval()
     dev = next(pred.parameters()).device
     rng = np.random.default_rng(seed)
     b_n = len(idx)
-    frames = tr.frames[tr.s_ids[idx]].copy()
-    noise = tr.frame_noise[tr.s_ids[idx]].copy()
+    frames = tr.frames[tr.s_ids[idx]]
+    noise = tr.frame_noise[tr.s_ids[idx]]
     light = tr.light[idx]
-    sensors = tr.sensors[idx].astype(np.float32).copy()
+    sensors = tr.sensors[idx].astype(np.float32)
     a = np.asarray(first_action, np.int64).copy()
     total = np.zeros(b_n, np.float64)
     crashed = np.zeros(b_n, bool)
     alive = np.ones(b_n, bool)
     length = np.zeros(b_n, np.int64)
-    out_frames = np.zeros((b_n, horizon, *frames.shape[2:]), np.uint8)
+    out_frames = np.zeros((b_n, horizon, *frames.shape[2:]), np.uint8) if keep_frames else None
     out_actions = np.full((b_n, horizon), -1, np.int64)
     noisy = np.array([light_cfg.noise_std[k] > 0 for k in range(3)])
     for j in range(horizon):
         act = np.nonzero(alive & (j < steps))[0]
         if not len(act):
             break
-        s = frames[act]
-        s_t, sens_t = _img(s.reshape(len(act), -1, *s.shape[-2:]), dev), torch.from_numpy(sensors[act]).to(dev)
-        f, r, sn = pred(s_t, sens_t, torch.from_numpy(a[act]).to(dev))
-        f8 = (f * 255.0).round().clamp(0, 255).to(torch.uint8).cpu().numpy()
-        s_next = np.concatenate([s[:, 1:], f8[:, None]], axis=1)
-        logit = clf(s_t, _img(s_next.reshape(len(act), -1, *s.shape[-2:]), dev), sens_t, sn)
-        crash = (torch.sigmoid(logit) > threshold).cpu().numpy()
-        r, sn = r.cpu(), sn.cpu()
-        out_frames[act, j], out_actions[act, j], length[act] = f8, a[act], j + 1
-        total[act[crash]], crashed[act[crash]], alive[act[crash]] = -1.0, True, False
-        ok = act[~crash]
-        total[ok] += r.numpy()[~crash]
-        frames[act], sensors[act] = s_next, sn.numpy()
+        for rows in _chunks(act, batch):
+            s_next, r, sn, crash = _model_step(pred, clf, frames[rows], sensors[rows], a[rows], threshold, dev)
+            if out_frames is not None:
+                out_frames[rows, j] = s_next[:, -1]
+            out_actions[rows, j], length[rows] = a[rows], j + 1
+            total[rows[crash]], crashed[rows[crash]], alive[rows[crash]] = -1.0, True, False
+            total[rows[~crash]] += r[~crash]
+            frames[rows], sensors[rows] = s_next, sn
+        ok = act[alive[act]]
         new_noise = np.where(noisy[light[act]], rng.integers(NOISE_BANK, size=len(act)), -1)
         noise[act] = np.concatenate([noise[act][:, 1:], new_noise[:, None]], axis=1)
         if j + 1 >= horizon or not len(ok):
@@ -123,10 +154,10 @@ def epm_rollout(
         if actions is not None:
             a[ok] = np.maximum(actions[ok, j + 1], 0)
         elif q is not None:
-            obs = _observed(frames[ok], noise[ok], light[ok], light_cfg)
-            qd = next(q.parameters()).device
-            a[ok] = q(torch.from_numpy(obs).to(qd), torch.from_numpy(sensors[ok]).to(qd)).argmax(dim=1).cpu().numpy()
-    return {"ret": total, "crashed": crashed, "length": length, "frames": out_frames, "actions": out_actions}
+            for rows in _chunks(ok, batch):
+                a[rows] = _greedy(q, frames[rows], noise[rows], light[rows], sensors[rows], light_cfg)
+    out = {"ret": total, "crashed": crashed, "length": length, "actions": out_actions}
+    return {**out, "frames": out_frames} if out_frames is not None else out
 
 
 def verdict(human: np.ndarray, agent: np.ndarray, ties_agree: bool) -> np.ndarray:
@@ -174,11 +205,12 @@ def structured_actions(tr: Transitions, idx: np.ndarray, follow: np.ndarray) -> 
 def algorithm2(
     pred: PredictiveModel, clf: CrashClassifier, q: torch.nn.Module, tr: Transitions, horizon: int,
     light_cfg: LightConfig, threshold: float, seed: int, ties_agree: bool = True, store_index: int = 0,
-    structured: tuple[StructuredPredictor, StructuredClassifier] | None = None,
+    structured: tuple[StructuredPredictor, StructuredClassifier] | None = None, keep_frames: bool = True,
 ) -> dict[str, Any]:  # fmt: skip
     """Algorithm 2 over every intervention transition of store ``store_index`` in ``tr``, judged by the image
     models, or by the ``structured`` pair when given (``verdict_model = "structured"``; open loop, see
-    :func:`structured_actions`)."""
+    :func:`structured_actions`). ``keep_frames``: the image rollout's predicted frames are kept (for the gallery;
+    (interventions, horizon) frames)."""
     idx = np.nonzero(tr.intervened & (tr.episode // EPISODE_KEY == store_index))[0]
     h = human_sums(tr, idx, horizon)
     if structured is not None:
@@ -186,7 +218,8 @@ def algorithm2(
         acts = structured_actions(tr, idx, h["follow"])
         e = structured_rollout(sp, sc, tr, idx, h["steps"], horizon, threshold, acts)
     else:
-        e = epm_rollout(pred, clf, q, tr, idx, tr.a_agent[idx], h["steps"], horizon, light_cfg, threshold, seed)
+        e = epm_rollout(pred, clf, q, tr, idx, tr.a_agent[idx], h["steps"], horizon, light_cfg, threshold, seed,
+                        keep_frames=keep_frames)  # fmt: skip
     agree = verdict(h["ret"], e["ret"], ties_agree)
     return {"idx": idx, "human": h, "epm": e, "agree": agree, "ties": h["ret"] == e["ret"],
             "judge": "structured" if structured is not None else "image"}  # fmt: skip
@@ -209,7 +242,8 @@ def compare_truth(
     structured: tuple[StructuredPredictor, StructuredClassifier] | None = None,
 ) -> dict[str, Any]:  # fmt: skip
     """The EPM (the image models, or the ``structured`` pair when given) against the true counterfactuals recorded
-    during training (matched by env step), rolled open loop with the true actions."""
+    during training (matched by env step), rolled open loop with the true actions (``epm_open`` holds no
+    predicted frames: no consumer reads them)."""
     where = {int(tr.env_step[i]): k for k, i in enumerate(alg2["idx"])}
     rows = [(r, where[int(s)]) for r, s in enumerate(truth["env_step"]) if int(s) in where]
     if not rows:
@@ -223,7 +257,8 @@ def compare_truth(
     if structured is not None:
         e = structured_rollout(*structured, tr, idx, t_len, acts.shape[1], threshold, acts)
     else:
-        e = epm_rollout(pred, clf, None, tr, idx, acts[:, 0], t_len, horizon, light_cfg, threshold, seed, acts)
+        e = epm_rollout(pred, clf, None, tr, idx, acts[:, 0], t_len, horizon, light_cfg, threshold, seed, acts,
+                        keep_frames=False)  # fmt: skip
     h_ret = alg2["human"]["ret"][a_rows]
     true_v = verdict(h_ret, t_ret, ties_agree)
     open_v = verdict(h_ret, e["ret"], ties_agree)
