@@ -88,6 +88,11 @@ def _ids(ds: StoreDataset, offset: int) -> np.ndarray:
     return np.where(k < 0, ds.start_frame[:, None], ds.next_frame[np.clip(start + k, 0, n - 1)])
 
 
+def _join(arrays: list[np.ndarray]) -> np.ndarray:
+    """The stores' arrays as one; the array itself for one store (no second copy of its frame table)."""
+    return arrays[0] if len(arrays) == 1 else np.concatenate(arrays)
+
+
 def load_transitions(stores: list[Path], max_transitions: int | None = None, stack: int = 4) -> Transitions:
     """The transitions of the given store folders (the newest ``max_transitions`` of each)."""
     parts: list[dict[str, np.ndarray]] = []
@@ -121,7 +126,8 @@ def load_transitions(stores: list[Path], max_transitions: int | None = None, sta
             "light": d["light"].astype(np.int64)[keep],
         })  # fmt: skip
         frame_base += len(ds.frames)
-    out = Transitions(**{key: np.concatenate([p[key] for p in parts]) for key in parts[0]})
+        del ds, d  # the store's raw frame array (the dataset keeps it beside its frame table) goes now
+    out = Transitions(**{key: _join([p[key] for p in parts]) for key in parts[0]})
     if out.has_state is not None and not out.has_state.any():
         out.state = out.next_state = out.has_state = None
     return out
