@@ -38,7 +38,7 @@ import numpy as np
 JUNCTION_SHAPE: tuple[str, ...] = ("--junctions.small-radius", "4")
 """netconvert gives junctions that "need no wide turns" (a roundabout's ring nodes among them) a 1.5 m radius, and
 with it the two lanes of a two-lane ring come within 1.6 m of each other through every junction: narrower than two
-cars side by side (``sumo_scenarios.stats.side_by_side``). The 4 m of every other junction keeps them >= 2.8 m
+cars side by side (``sumo_scenarios.side_by_side``). The 4 m of every other junction keeps them >= 2.8 m
 apart (sumo 1.28; ``docs/networks.md``)."""
 OSM_RECIPE: tuple[str, ...] = (
     "--geometry.remove", "--roundabouts.guess", "--junctions.join", "--tls.guess-signals", "--tls.discard-simple",

@@ -19,12 +19,10 @@ What is measured (driving lanes = non-internal lanes that allow passenger cars):
   same-direction driving lanes beside the ego's;
 * parked cars per driving-lane km (slots every 6.5 m on parking lanes, each taken with the env's probability);
 * animals per minute and per km driven (at the mean ego speed);
-* side by side in junctions: two connections of one junction that run beside each other (the lanes of one
-  internal edge with different start and end lanes, e.g. the two lanes of a roundabout's ring) should stay a lane
-  width apart; ``side_by_side_min_m`` is the smallest distance between two such centre lines and
-  ``side_by_side_narrow`` how many pairs come closer than :data:`SIDE_BY_SIDE_MIN_M`, where two cars side by side
-  touch (SUMO's own cars drive through each other there; the env's crash test does not). Not a difficulty measure:
-  a network fault to fix (``docs/networks.md``);
+* side by side in junctions (:mod:`sumo_scenarios.side_by_side`): ``side_by_side_min_m``, the smallest distance
+  between the centre lines of two connections of one junction that run beside each other, and
+  ``side_by_side_narrow``, how many such pairs come closer than two cars side by side need. Not a difficulty
+  measure: a network fault to fix (``docs/networks.md``);
 * light: day / dusk / night probabilities, mean raster intensity, mean sensor-noise standard deviation (the
   scenario's extra noise included), and the appearance shift fields.
 
@@ -47,9 +45,6 @@ WINDOW_M = 6.0
 """Arc length over which the heading change gives the local radius (m)."""
 RADIUS_BINS = (15.0, 20.0, 30.0, 50.0, 100.0, 200.0)
 """Upper edges of the radius histogram's bins (m); the last bin is everything straighter."""
-SIDE_BY_SIDE_MIN_M = 2.3
-"""Centre-line distance below which two cars side by side in a junction are too close: a 1.8 m wide car on each,
-0.5 m between them (m)."""
 MEAN_EGO_SPEED_MPS = 36.0 / 3.6
 """The ego's mean speed (36 km/h, the middle of its 32-40 km/h band), for per-km rates (m/s)."""
 
@@ -281,57 +276,6 @@ def read_net(net_file: str) -> tuple[list[LaneData], list[NodeData]]:
     return lanes, nodes
 
 
-def polyline_gap(a: np.ndarray, b: np.ndarray, step: float = 0.25) -> float:
-    """Smallest distance between two polylines (N, 2) and (M, 2): from points every ``step`` m along ``a`` to ``b``
-    and back (m)."""
-
-    def one_way(p: np.ndarray, q: np.ndarray) -> float:
-        pts = resample(p, step) if len(p) > 1 else p
-        if len(q) == 1:
-            return float(np.hypot(*(pts - q[0]).T).min())
-        a0, ab = q[:-1], np.diff(q, axis=0)
-        len2 = np.maximum((ab**2).sum(axis=1), 1e-12)
-        rel = pts[:, None, :] - a0[None]
-        u = np.clip((rel * ab[None]).sum(axis=2) / len2[None], 0.0, 1.0)
-        return float(np.hypot(*(rel - u[..., None] * ab[None]).transpose(2, 0, 1)).min())
-
-    return min(one_way(a, b), one_way(b, a))
-
-
-@dataclass(frozen=True)
-class SideBySide:
-    """Two lanes of one junction's internal edge that carry cars beside each other."""
-
-    lane_a: str
-    lane_b: str
-    gap_m: float
-    """Smallest distance between their centre lines (m)."""
-
-
-def side_by_side(net_file: str) -> list[SideBySide]:
-    """Every pair of neighbouring lanes of a multi-lane internal edge whose connections start on different lanes
-    and end on different lanes (a merge or a split is not side by side), narrowest first."""
-    import sumolib
-
-    net = sumolib.net.readNet(str(net_file), withInternal=True)
-    via = {}
-    for node in net.getNodes():
-        for c in node.getConnections():
-            if c.getViaLaneID():
-                via[c.getViaLaneID()] = (c.getFromLane().getID(), c.getToLane().getID())
-    pairs = []
-    for edge in net.getEdges(withInternal=True):
-        if edge.getFunction() != "internal" or len(edge.getLanes()) < 2:
-            continue
-        for a, b in zip(edge.getLanes(), edge.getLanes()[1:], strict=False):
-            (fa, ta), (fb, tb) = via.get(a.getID(), (a, a)), via.get(b.getID(), (b, b))
-            if fa == fb or ta == tb or not (a.allows("passenger") and b.allows("passenger")):
-                continue
-            shape_a, shape_b = (np.asarray(ln.getShape(), dtype=np.float64)[:, :2] for ln in (a, b))
-            pairs.append(SideBySide(a.getID(), b.getID(), round(polyline_gap(shape_a, shape_b), 3)))
-    return sorted(pairs, key=lambda p: p.gap_m)
-
-
 def _road_id(edge: object, road_of: dict[str, int]) -> int:
     """The road an edge belongs to: the road of its reverse edge (same end nodes swapped, the same centreline
     backwards, within 1 m) when that one has been seen, else a new road."""
@@ -383,6 +327,8 @@ def scenario_stats(scenario: str) -> dict[str, object]:
     spec = resolve(scenario)
     lanes, nodes = read_net(str(spec.net_file))
     row = net_stats(lanes, nodes, scenario_settings(spec))
+    from .side_by_side import SIDE_BY_SIDE_MIN_M, side_by_side
+
     pairs = side_by_side(str(spec.net_file))
     beside = {
         "side_by_side_min_m": pairs[0].gap_m if pairs else None,
@@ -456,6 +402,8 @@ COLUMNS = (
 
 
 def _side_by_side_text(r: dict[str, object]) -> str:
+    from .side_by_side import SIDE_BY_SIDE_MIN_M
+
     if r["side_by_side_min_m"] is None:
         return "none"
     return f"narrowest {r['side_by_side_min_m']} m, {r['side_by_side_narrow']} pairs under {SIDE_BY_SIDE_MIN_M} m"

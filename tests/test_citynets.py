@@ -56,7 +56,7 @@ def test_the_cache_reuses_a_built_network(built: dict[str, Path]) -> None:
 
 
 def test_no_two_lanes_side_by_side_in_a_junction_are_narrower_than_two_cars(built: dict[str, Path]) -> None:
-    from sumo_scenarios.stats import SIDE_BY_SIDE_MIN_M, side_by_side
+    from sumo_scenarios.side_by_side import SIDE_BY_SIDE_MIN_M, side_by_side
 
     for name, path in built.items():
         pairs = side_by_side(str(path))
@@ -75,7 +75,7 @@ def test_without_the_junction_option_the_roundabout_lanes_converge(
     """What the recipe's --junctions.small-radius is for (sumo 1.28): without it the district's two ring lanes come
     within 1.6 m of each other in every junction of the roundabout, and the side-by-side check finds it."""
     from sumo_scenarios.build import find_netconvert
-    from sumo_scenarios.stats import SIDE_BY_SIDE_MIN_M, side_by_side
+    from sumo_scenarios.side_by_side import SIDE_BY_SIDE_MIN_M, side_by_side
 
     try:
         find_netconvert()

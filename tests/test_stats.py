@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from sumo_scenarios import stats
+from sumo_scenarios.side_by_side import polyline_gap
 from sumo_scenarios.stats import LaneData, NodeData, Settings
 from tests.helpers import netconvert
 
@@ -102,9 +103,9 @@ def test_a_netconvert_lollipop(tmp_path: Path) -> None:
 
 def test_polyline_gap_against_hand_numbers() -> None:
     a = np.array([[0.0, 0.0], [10.0, 0.0]])
-    assert stats.polyline_gap(a, a + [0.0, 3.2]) == pytest.approx(3.2)
+    assert polyline_gap(a, a + [0.0, 3.2]) == pytest.approx(3.2)
     # a lane that bulges towards its neighbour: 1.6 m at the bulge's tip, wherever the points of either lie
     bulge = np.array([[0.0, 3.2], [5.0, 1.6], [10.0, 3.2]])
-    assert stats.polyline_gap(a, bulge) == pytest.approx(1.6)
-    assert stats.polyline_gap(bulge, a) == pytest.approx(1.6)
-    assert stats.polyline_gap(a, np.array([[3.0, -2.0], [3.0, 2.0]])) == pytest.approx(0.0)  # crossing
+    assert polyline_gap(a, bulge) == pytest.approx(1.6)
+    assert polyline_gap(bulge, a) == pytest.approx(1.6)
+    assert polyline_gap(a, np.array([[3.0, -2.0], [3.0, 2.0]])) == pytest.approx(0.0)  # crossing
