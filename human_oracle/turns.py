@@ -13,6 +13,9 @@ corner leaves no room for that, so the planner closes the loop like a driver who
 
 * **reaction delay**: what the driver sees is ``lag`` steps old; it plans from that state carried forward with the
   steering it has commanded since (:meth:`TurnPlanner.issued`), not from the stale state itself;
+* **obstacles that do not move as predicted** (a ring car that slows or drifts): every step of a running plan it
+  checks the rest of the plan against the obstacles it sees now, predicted afresh, and plans again when the body
+  would touch one (with no margin: only a predicted touch, not a smaller clearance, drops a plan);
 * **noise, wrong actions**: every step it compares the pose it sees with the pose the plan predicted for that
   moment, and plans again when they differ by more than :data:`REPLAN_M` or :data:`REPLAN_RAD`; and a noisy driver
   plans with its body grown by ``body_margin_m`` on every side where such a plan exists (a plan that uses the
@@ -39,6 +42,7 @@ from iddqn_sumo.feasibility import (
     OnRoad,
     TurnLimits,
     plan_path,
+    poses_clear,
     smoothed_curvature,
     step_many,
 )
@@ -112,7 +116,7 @@ class TurnPlanner:
         """The planned command now (deg), or None where neither a tight turn nor a ``threat`` (an obstacle the
         route does not clear) is ahead, or no plan reaches the end of the route ahead. ``info`` is what the driver
         sees, ``lag`` steps old (its reaction delay); the commands it issued since come from :meth:`issued`."""
-        if not self._on_plan(info):
+        if not self._on_plan(info) or (self._plan and not self._still_clear(route_ahead, info, obstacles, lag)):
             self._plan.clear()
             self._expected.clear()
             self._to_skip = 0
@@ -130,9 +134,7 @@ class TurnPlanner:
             return None
         x, y, yaw = (float(v) for v in info["ego_pose"])
         world = local_to_world(np.vstack([[0.0, 0.0], route_ahead]), x, y, yaw)
-        seen = (x, y, yaw, float(info["speed_kmh"]) / 3.6, math.radians(float(info["steer_deg"])))
-        since = list(self._issued)[len(self._issued) - lag :] if lag > 0 else []
-        start = self._roll(seen, [math.radians(a) for a in since])[-1]
+        start = self._state_now(info, lag)
         self._after_plan = True
         plan = None
         for scale, body in product(MARGIN_SCALES if len(obstacles) else (0.0,), self._bodies):
@@ -150,6 +152,26 @@ class TurnPlanner:
         self._expected = deque((s[0], s[1], s[2]) for s in self._roll(start, list(plan[:steps]))[1:])
         self._to_skip = lag
         return self._plan.popleft()
+
+    def _state_now(self, info: dict[str, Any], lag: int) -> tuple[float, float, float, float, float]:
+        """The car's state now: the one seen (``lag`` steps old) carried forward with the commands issued since."""
+        x, y, yaw = (float(v) for v in info["ego_pose"])
+        seen = (x, y, yaw, float(info["speed_kmh"]) / 3.6, math.radians(float(info["steer_deg"])))
+        since = list(self._issued)[len(self._issued) - lag :] if lag > 0 else []
+        return self._roll(seen, [math.radians(a) for a in since])[-1]
+
+    def _still_clear(self, route_ahead: np.ndarray, info: dict[str, Any], obstacles: np.ndarray, lag: int) -> bool:
+        """Whether the rest of the running plan keeps the car's body clear of the obstacles seen now (predicted
+        afresh, no margin) over the obstacle horizon."""
+        rest = [math.radians(a) for a in self._plan]
+        pose = tuple(float(v) for v in info["ego_pose"])
+        discs = _discs(obstacles, route_ahead, pose, len(rest) + lag, self.dt, 0.0)  # type: ignore[arg-type]
+        if discs is None:
+            return True
+        if lag > 0:
+            discs = MovingDiscs(discs.track[lag:], discs.radius)
+        states = self._roll(self._state_now(info, lag), rest)[1:]
+        return poses_clear(np.array([s[:3] for s in states]), self.limits, self.road, discs)
 
     def _roll(
         self, state: tuple[float, float, float, float, float], commands: list[float]

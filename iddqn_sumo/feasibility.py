@@ -246,6 +246,17 @@ def plan_path(
     return plan if reached else None
 
 
+def poses_clear(poses: FloatArray, lim: TurnLimits, on_road: OnRoad, obstacles: MovingDiscs | None) -> bool:
+    """Whether the car's body at each of ``poses`` (T, 3: world x, y, yaw; pose ``t`` at step ``t + 1`` of the
+    obstacles' tracks, as a plan's states are) is on the road and clear of the obstacles, as :func:`plan_path` checks
+    its states."""
+    body = _BodyCheck(on_road, lim, obstacles)
+    for t, (x, y, yaw) in enumerate(np.asarray(poses, dtype=np.float64)):
+        if not body(np.array([x]), np.array([y]), np.array([yaw]), t + 1)[0]:
+            return False
+    return True
+
+
 class _BodyCheck:
     """Are the corners and side middles of the car's body on the road at these poses, and (given obstacles) is
     the body clear of them at this time?"""

@@ -150,3 +150,40 @@ def test_an_imperfect_driver_still_takes_the_planned_corner(skill: float, seed: 
         states.append(s)
     assert body_on_road(states, on_road)
     assert states[-1].y > 20 and abs(states[-1].x - 61.5) < 1.5, (states[-1].x, states[-1].y)
+
+
+@pytest.mark.parametrize(("where", "replans"), [((8.0, 0.0), 2), ((8.0, 30.0), 1)])
+def test_a_running_plan_is_dropped_when_an_obstacle_would_touch_it(
+    monkeypatch: pytest.MonkeyPatch, where: tuple[float, float], replans: int
+) -> None:
+    """A plan made on a clear road is replayed while it stays clear; a car that appears on its track (here one
+    standing in the lane 8 m ahead) makes the planner plan again at once, one off to the side does not."""
+    import human_oracle.turns as turns
+
+    calls = []
+
+    def counting(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202
+        calls.append(kwargs.get("obstacles"))
+        return plan_path(*args, **kwargs)
+
+    monkeypatch.setattr(turns, "plan_path", counting)
+    route, on_road = corner_road(width=8.0)
+    planner = TurnPlanner(EGO, DT, on_road)
+    start = dynamics.EgoState(40.0, -2.0, 0.0, 38 / 3.6, 0.0)
+    ahead = route[route[:, 0] > start.x] - [start.x, start.y]  # ego frame (the car heads east)
+    info = {"ego_pose": np.array([start.x, start.y, 0.0]), "speed_kmh": 38.0, "steer_deg": 0.0}
+    first = planner.steer_deg(ahead, info, np.zeros((0, 8)), threat=False)
+    assert first is not None and len(calls) == 1 and calls[0] is None  # the bend ahead: a plan, no obstacles
+    (s1,) = drive(start, np.radians([first]))
+    rot = np.array([[math.cos(s1.yaw), math.sin(s1.yaw)], [-math.sin(s1.yaw), math.cos(s1.yaw)]])
+    ahead1 = (route[route[:, 0] > s1.x] - [s1.x, s1.y]) @ rot.T
+    parked = np.array([[*where, 0.0, 0.0, 0.0, 4.5, 1.8, 2.0]])  # ego frame: x ahead, y left; kind 2 = parked
+    info1 = {
+        "ego_pose": np.array([s1.x, s1.y, s1.yaw]),
+        "speed_kmh": s1.speed * 3.6,
+        "steer_deg": math.degrees(s1.steer),
+    }
+    planner.steer_deg(ahead1, info1, parked, threat=False)
+    assert len(calls) == replans
+    if replans == 2:
+        assert calls[1] is not None  # planned again with the car it now sees
