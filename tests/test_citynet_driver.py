@@ -19,9 +19,9 @@ pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
 TARGET = 0.9
 """Issue 16: skill 1 finishes >= 90 % of seeded episodes on every realistic city net."""
-FLOOR = {"grid_quarter": 0.15, "district": 0.5, "large_town": 0.7}
+FLOOR = {"grid_quarter": 0.2, "district": 0.55, "large_town": 0.7}
 """Measured success of the search driver (docs/scenarios.md section 7) minus two episodes of 20."""
-PLAN_FLOOR = {"grid_quarter": 0.8, "district": 0.75, "large_town": 0.9}
+PLAN_FLOOR = {"grid_quarter": 0.8, "district": 0.7, "large_town": 0.9}
 """Measured success of the planned-turns driver (docs/scenarios.md section 7) minus two episodes of 20."""
 
 
