@@ -99,9 +99,14 @@ def find_run(cell_dir: Path) -> Path | None:
 class Runner:
     """Runs cells' stages as subprocesses and keeps the markers; shared by the local pool and the Ray tasks."""
 
-    def __init__(self, study: StudyConfig, out: Path, log: Callable[[str], None] | None = None) -> None:
+    def __init__(
+        self, study: StudyConfig, out: Path, log: Callable[[str], None] | None = None, stage_jobs: int = 1
+    ) -> None:
         self.study = study
         self.out = out
+        self.stage_jobs = stage_jobs
+        """Stages of one cell at a time once it is trained (its evaluations, EPM training and collections do not
+        depend on each other; ``epm-evaluate`` waits for them all); 1 = every stage after the one before."""
         self.stop = threading.Event()
         self.stop_file = out / STOP_FILE
         self._procs: set[subprocess.Popen[bytes]] = set()
@@ -242,6 +247,40 @@ class Runner:
             self.say(f"{cell.id} FAILED: {type(e).__name__}: {e} (traceback in {log})")
             return {"cell": cell.id, "status": "failed", "error": f"{type(e).__name__}: {e}"}
 
+    def _run_stage(
+        self, cell: Cell, stage: str, cell_dir: Path, halt: threading.Event
+    ) -> tuple[str, dict[str, Any] | None]:
+        """One stage of a cell unless its marker says it finished: its status, and the cell's status where the
+        stage ends the cell (failed, interrupted) or did not start because another stage did."""
+        marker = cell_dir / "stages" / f"{stage}.json"
+        if marker.is_file():
+            return json.loads(marker.read_text())["status"], None
+        if self.stopping() or halt.is_set():
+            return "interrupted", {"cell": cell.id, "status": "interrupted"}
+        cmds = self._commands(cell, stage, cell_dir)
+        t0 = time.perf_counter()
+        if cmds is None:
+            self.say(f"{cell.id} {stage} skipped (iddqn_sumo.epm is not installed)")
+            return "skipped", None  # no marker: a later rerun with the EPM installed runs it
+        self.say(f"{cell.id} {stage} start")
+        for argv in cmds:
+            rc = self._call(argv, cell_dir / "logs" / f"{stage}.log")
+            if self.stopping():
+                halt.set()
+                self.say(f"{cell.id} {stage} interrupted after {time.perf_counter() - t0:.1f} s")
+                return "interrupted", {"cell": cell.id, "status": "interrupted"}
+            if rc != 0:
+                halt.set()
+                self.say(f"{cell.id} {stage} FAILED (exit {rc}) after {time.perf_counter() - t0:.1f} s; "
+                         f"see {cell_dir / 'logs' / f'{stage}.log'}")  # fmt: skip
+                return "failed", {"cell": cell.id, "status": "failed", "stage": stage, "rc": rc}
+        if stage == "train":
+            self._check_trained(cell, cell_dir)
+        elapsed = time.perf_counter() - t0
+        atomic_write_text(marker, json.dumps({"status": "done", "elapsed_s": round(elapsed, 3)}) + "\n")
+        self.say(f"{cell.id} {stage} done in {elapsed:.1f} s")
+        return "done", None
+
     def _run_cell(self, cell: Cell) -> dict[str, Any]:
         cell_dir = self.out / "cells" / cell.id
         done_path = cell_dir / "complete.json"
@@ -260,36 +299,21 @@ class Runner:
         commits = list(old.get("commits", []))  # every commit that ran a stage of this cell, oldest first
         meta["commits"] = commits + [c for c in [git_commit()] if c and c not in commits]
         atomic_write_text(cell_dir / "cell.json", json.dumps(meta, indent=2) + "\n")
+        names = stage_names(self.study, cell)
+        if self.stage_jobs > 1:  # train; then every stage but epm-evaluate side by side; then epm-evaluate
+            last = [n for n in names[1:] if n == "epm-evaluate"]
+            groups = [names[:1], [n for n in names[1:] if n not in last], last]
+        else:
+            groups = [[n] for n in names]
         stages: dict[str, str] = {}
-        for stage in stage_names(self.study, cell):
-            marker = cell_dir / "stages" / f"{stage}.json"
-            if marker.is_file():
-                stages[stage] = json.loads(marker.read_text())["status"]
-                continue
-            if self.stopping():
-                return {"cell": cell.id, "status": "interrupted"}
-            cmds = self._commands(cell, stage, cell_dir)
-            t0 = time.perf_counter()
-            if cmds is None:
-                self.say(f"{cell.id} {stage} skipped (iddqn_sumo.epm is not installed)")
-                stages[stage] = "skipped"  # no marker: a later rerun with the EPM installed runs it
-                continue
-            self.say(f"{cell.id} {stage} start")
-            for argv in cmds:
-                rc = self._call(argv, cell_dir / "logs" / f"{stage}.log")
-                if self.stopping():
-                    self.say(f"{cell.id} {stage} interrupted after {time.perf_counter() - t0:.1f} s")
-                    return {"cell": cell.id, "status": "interrupted"}
-                if rc != 0:
-                    self.say(f"{cell.id} {stage} FAILED (exit {rc}) after {time.perf_counter() - t0:.1f} s; "
-                             f"see {cell_dir / 'logs' / f'{stage}.log'}")  # fmt: skip
-                    return {"cell": cell.id, "status": "failed", "stage": stage, "rc": rc}
-            if stage == "train":
-                self._check_trained(cell, cell_dir)
-            elapsed = time.perf_counter() - t0
-            atomic_write_text(marker, json.dumps({"status": "done", "elapsed_s": round(elapsed, 3)}) + "\n")
-            stages[stage] = "done"
-            self.say(f"{cell.id} {stage} done in {elapsed:.1f} s")
+        halt = threading.Event()  # a stage of this cell failed or was interrupted: start no other
+        for group in (g for g in groups if g):
+            with cf.ThreadPoolExecutor(max_workers=min(self.stage_jobs, len(group))) as pool:
+                outcomes = list(pool.map(lambda stage: self._run_stage(cell, stage, cell_dir, halt), group))
+            stages.update((stage, status) for stage, (status, _) in zip(group, outcomes, strict=True))
+            ended = sorted((res for _, res in outcomes if res is not None), key=lambda r: r["status"] != "failed")
+            if ended:  # a failure before the stages it halted
+                return ended[0]
         if "skipped" in stages.values():
             return {"cell": cell.id, "status": "epm-skipped", "stages": stages}
         atomic_write_text(done_path, json.dumps({"cell": cell.id, "stages": stages}, indent=2) + "\n")
@@ -363,17 +387,17 @@ def _claim(out: Path, text: str, study_path: Path, export: Path | None) -> None:
 def run_study(
     study: StudyConfig, study_path: Path, out: Path, jobs: int = 1, ray_address: str | None = None,
     log: Callable[[str], None] | None = None, *, export: Path | None = None, slurm: SlurmOptions | None = None,
-    only: tuple[str, ...] = (),
+    only: tuple[str, ...] = (), stage_jobs: int = 1,
 ) -> list[dict[str, Any]]:  # fmt: skip
     """Run every cell not yet complete (in ``out`` or in ``export``), only those matching a glob of ``only`` if
     given; returns one status per cell."""
-    check(jobs >= 1, f"--jobs must be >= 1 (got {jobs})")
+    check(jobs >= 1 and stage_jobs >= 1, f"--jobs and --stage-jobs must be >= 1 (got {jobs}, {stage_jobs})")
     check(ray_address is None or slurm is None, "--ray and --slurm: choose one")
     every = [c for c in cells(study) if not only or any(fnmatch.fnmatchcase(c.id, g) for g in only)]
     check(bool(every), f"--cells {' '.join(only)} matches no cell of the study (study list shows them)")
     check_backend(ray_address, slurm)
     _claim(out, study_path.read_text(encoding="utf-8"), study_path, export)
-    runner = Runner(study, out, log)
+    runner = Runner(study, out, log, stage_jobs)
     runner.stop_file.unlink(missing_ok=True)  # left by a study that was stopped
     done = [c for c in every if export is not None and exported(export, c.id)]
     complete = [c for c in every if c not in done and (out / "cells" / c.id / "complete.json").is_file()]
@@ -410,6 +434,8 @@ def make_parser() -> argparse.ArgumentParser:
     r.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
                    help="cells at a time on this machine (default 2, or 1 on one core: with threads_per_job = 1 the "
                    "fastest measured on 2 cores, docs/study.md)")  # fmt: skip
+    r.add_argument("--stage-jobs", type=int, default=1, help="stages of one cell at a time once it is trained (its "
+                   "evaluations, EPM training and collections side by side; local runs; default 1)")  # fmt: skip
     r.add_argument("--ray", default=None, metavar="ADDRESS",
                    help="run cells as Ray tasks ('local': start Ray here with --jobs cells at a time)")  # fmt: skip
     r.add_argument("--slurm", action="store_true", help="submit the cells as a SLURM array job (submitit)")
@@ -445,7 +471,7 @@ def main_command(args: argparse.Namespace) -> int:
     check(args.slurm or not args.slurm_param, "--slurm-param needs --slurm")
     slurm = SlurmOptions(args.slurm_executor, parse_params(args.slurm_param)) if args.slurm else None
     results = run_study(study, args.study, args.out, args.jobs, args.ray, export=args.export, slurm=slurm,
-                        only=tuple(args.cells))  # fmt: skip
+                        only=tuple(args.cells), stage_jobs=args.stage_jobs)  # fmt: skip
     counts: dict[str, int] = {}
     for r in results:
         counts[r["status"]] = counts.get(r["status"], 0) + 1

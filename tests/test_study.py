@@ -230,3 +230,62 @@ def test_epm_testing_env_stages(tmp_path: Path) -> None:
     assert not (run / "epm" / "test_coastal").exists()
     argv = runner._commands(cell, "epm-evaluate", cdir)[0]
     assert argv[argv.index("--test-store") + 1] == str(run / "epm" / "test_coastal")
+
+
+STAGE = """
+import sys, time
+from pathlib import Path
+flags, stage, role = Path(sys.argv[1]), sys.argv[2], sys.argv[3]
+flags.mkdir(exist_ok=True)
+if role == "train":
+    sys.exit(3 if list(flags.glob("start_*")) else 0)  # nothing after train may have started yet
+if role == "last":  # epm-evaluate: every other stage has ended
+    sys.exit(0 if len(list(flags.glob("done_*"))) == int(sys.argv[4]) else 4)
+(flags / f"start_{stage}").touch()
+deadline = time.monotonic() + 120
+while len(list(flags.glob("start_*"))) < 2:  # meet a second stage of this cell running at the same time
+    if time.monotonic() > deadline:
+        sys.exit(5)
+    time.sleep(0.02)
+(flags / f"done_{stage}").touch()
+sys.exit(int(sys.argv[4]) if len(sys.argv) > 4 else 0)
+"""
+
+
+@pytest.mark.parametrize("fail", [False, True])
+def test_stage_jobs_run_a_trained_cells_stages_side_by_side(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, fail: bool
+) -> None:
+    """--stage-jobs 2: train first, then evaluations, EPM training and collections two at a time (each stage below
+    waits for a second one to start), epm-evaluate after all of them; a failing stage fails the cell and
+    epm-evaluate never starts."""
+    text = TINY.replace("epm = false", "epm = true\nepm_test_episodes = 3").replace(
+        'eval_scenarios = ["residential"]', 'eval_scenarios = ["residential", "coastal"]'
+    )
+    s = st.load_study(_write(tmp_path, text))
+    cell = [c for c in st.cells(s) if c.variant.method == "iddqn"][0]
+    names = st.stage_names(s, cell)
+    middle = names[1:-1]
+    assert names[0] == "train" and names[-1] == "epm-evaluate" and len(middle) == 4
+    flags, script = tmp_path / "flags", tmp_path / "stage.py"
+    script.write_text(STAGE)
+
+    def commands(self: st.Runner, c: st.Cell, stage: str, cell_dir: Path) -> list[list[str]]:
+        role = "train" if stage == "train" else "last" if stage == "epm-evaluate" else "middle"
+        extra = [str(len(middle))] if role == "last" else ["1"] if fail and stage == "epm-train" else []
+        return [[sys.executable, str(script), str(flags), stage, role, *extra]]
+
+    monkeypatch.setattr(st.Runner, "_commands", commands)
+    monkeypatch.setattr(st.Runner, "_check_trained", lambda self, c, d: None)
+    lines: list[str] = []
+    res = st.Runner(s, tmp_path / "out", log=lines.append, stage_jobs=2).run_cell(cell)
+    stages = tmp_path / "out" / "cells" / cell.id / "stages"
+    if not fail:
+        assert res["status"] == "complete", lines
+        assert sorted(p.stem for p in stages.glob("*.json")) == sorted(names)
+    else:
+        assert res["status"] == "failed" and res["stage"] == "epm-train", lines
+        assert not (stages / "epm-evaluate.json").exists() and not (stages / "epm-train.json").exists()
+        assert not any("epm-evaluate start" in line for line in lines)
+    with pytest.raises(ConfigError, match="--stage-jobs must be >= 1"):
+        st.run_study(s, tmp_path / "s.toml", tmp_path / "out2", stage_jobs=0)
