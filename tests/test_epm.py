@@ -28,14 +28,7 @@ from iddqn_sumo.epm.metrics import balanced_subset
 from iddqn_sumo.epm.models import binary_metrics, ssim_loss
 from iddqn_sumo.networks import DuelingQNetwork, NetworkConfig
 
-
-@pytest.fixture(autouse=True)
-def _one_thread():
-    """One torch thread: on a shared 2-core machine two threads run these small models ~10x slower."""
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 def test_ssim_loss_is_zero_for_identical_images_and_grows_with_noise() -> None:

@@ -21,12 +21,7 @@ from iddqn_sumo.observation import NOISE_BANK
 HORIZON = 6
 
 
-@pytest.fixture(autouse=True)
-def _one_thread():
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
+pytestmark = pytest.mark.usefixtures("one_torch_thread")
 
 
 @torch.no_grad()
@@ -142,3 +137,8 @@ def test_batched_open_loop_rollout_equals_the_one_batch_rollout(rollout_case: di
             c["threshold"], 3, acts)  # fmt: skip
     _same(epm_rollout(*args, batch=5), one_batch_rollout(*args), 1e-6)
     _same(epm_rollout(*args), one_batch_rollout(*args))
+
+
+def test_the_module_runs_with_one_torch_thread() -> None:
+    """The shared ``one_torch_thread`` fixture (tests/conftest.py) is applied to every test here."""
+    assert torch.get_num_threads() == 1

@@ -8,23 +8,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import torch
 
 from iddqn_sumo.epm.truth import CounterfactualConfig, read_truth
 from iddqn_sumo.runs import TrainConfig, Trainer
 from iddqn_sumo.schedules import InterventionConfig
 from iddqn_sumo.store import read_store
 
-pytestmark = pytest.mark.sumo
-
-
-@pytest.fixture(autouse=True)
-def _one_thread():
-    """One torch thread: on a shared 2-core machine two threads make the tiny networks ~10x slower."""
-    n = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(n)
+pytestmark = [pytest.mark.sumo, pytest.mark.usefixtures("one_torch_thread")]
 
 
 def _cfg(enabled: bool, steps: int, learning_starts: int = 10_000) -> TrainConfig:
