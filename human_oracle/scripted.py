@@ -43,8 +43,10 @@ import numpy as np
 from iddqn_sumo.config import EgoConfig, ObsConfig, check
 from iddqn_sumo.dynamics import action_to_steer_deg, steer_deg_to_action
 from iddqn_sumo.feasibility import OnRoad
+from iddqn_sumo.forecast import EnvForecast
 
 from .avoid import Pursuit, choose_target, frenet, half_extent_across, with_origin
+from .foresight import Forecast, ForesightPlanner
 from .policy import HumanPolicy
 from .search import search_steer
 from .turns import TurnPlanner
@@ -109,6 +111,12 @@ class DriverConfig:
     """Biased human: constant lateral offset of its aim from the route (m, positive = left; 0 = none)."""
     wrong_fraction: float = field(default=0.0, metadata={"omit_default": True})
     """Wrong human: fraction of its actions replaced by full lock to the wrong side (1; 0 = none)."""
+    foresight: bool = field(default=False, metadata={"omit_default": True})
+    """With ``control = 'plan'``: know how the traffic will move. Where a vehicle is near, a 6 s beam search
+    against the simulation's forecast of the vehicles steers (:mod:`human_oracle.foresight`), and the turn planner
+    predicts vehicles by that forecast. Needs the driver's ``forecast`` (:meth:`ScriptedDriver.for_env` passes the
+    env's); a driver with a reaction delay plans without it. Slower (a fork of the simulation per decision near
+    vehicles). Issue 16, docs/scenarios.md section 7."""
 
     def __post_init__(self) -> None:
         check(0.0 <= self.skill <= 1.0, "driver.skill must lie in [0, 1]")
@@ -127,6 +135,7 @@ class DriverConfig:
         check(1.0 <= self.plan_horizon_s <= 6.0, "driver.plan_horizon_s must lie in [1, 6] s")
         check(abs(self.bias_m) <= 3.0, "driver.bias_m must lie in [-3, 3] m (a lane is about 3.5 m wide)")
         check(0.0 <= self.wrong_fraction <= 1.0, "driver.wrong_fraction must lie in [0, 1]")
+        check(not self.foresight or self.control == "plan", "driver.foresight needs driver.control = 'plan'")
 
 
 class ScriptedDriver(HumanPolicy):
@@ -139,6 +148,7 @@ class ScriptedDriver(HumanPolicy):
         obs: ObsConfig | None = None,
         step_length_s: float = 0.1,
         road: OnRoad | None = None,
+        forecast: Forecast | None = None,
     ) -> None:
         self.cfg = config or DriverConfig()
         self.ego = ego or EgoConfig()
@@ -146,6 +156,12 @@ class ScriptedDriver(HumanPolicy):
         delay_steps = int(round(self.cfg.reaction_delay_s * (1.0 - self.cfg.skill) / step_length_s))
         margin = NOISE_BODY_MARGIN_M_PER_DEG * self.cfg.steer_noise_deg * (1.0 - self.cfg.skill)
         self._turns = TurnPlanner(self.ego, step_length_s, road, delay_steps, margin) if road is not None else None
+        self._foresight = None
+        if self.cfg.foresight and self._turns is not None and forecast is not None and delay_steps == 0:
+            ego = self.ego
+            self._foresight = ForesightPlanner(
+                self._turns.limits, self._turns.road, forecast, lambda deg: steer_deg_to_action(deg, ego)
+            )
         self.obs_cfg = obs
         self.dt = step_length_s
         self._seen: deque[tuple[dict[str, Any], dict[str, Any]]] = deque(maxlen=delay_steps + 1)
@@ -158,10 +174,17 @@ class ScriptedDriver(HumanPolicy):
 
     @classmethod
     def for_env(cls, config: DriverConfig | None, env: Any) -> ScriptedDriver:
-        """The driver for an open :class:`~iddqn_sumo.env.DrivingEnv`: its car, raster, step length and road map
-        (what 'plan' plans on)."""
+        """The driver for an open :class:`~iddqn_sumo.env.DrivingEnv`: its car, raster, step length, road map
+        (what 'plan' plans on) and forecast (what ``foresight`` asks)."""
         c = env.cfg
-        return cls(config, ego=c.ego, obs=c.obs, step_length_s=c.sim.step_length_s, road=env.on_road)
+        return cls(config, ego=c.ego, obs=c.obs, step_length_s=c.sim.step_length_s, road=env.on_road,
+                   forecast=EnvForecast(env))  # fmt: skip
+
+    @property
+    def foresight_active(self) -> bool:
+        """Whether this driver plans with foresight: ``foresight`` asked for, with ``control = 'plan'``, a road map,
+        a forecast and no reaction delay."""
+        return self._foresight is not None
 
     def reset(self, seed: int | None = None) -> None:
         """Forget the past (call at every episode start); ``seed`` reseeds the noise."""
@@ -171,6 +194,8 @@ class ScriptedDriver(HumanPolicy):
         self._pending: tuple[float, float] | None = None
         if self._turns is not None:
             self._turns.reset()
+        if self._foresight is not None:
+            self._foresight.reset()
         if seed is not None:
             self._rng = np.random.default_rng(seed)
 
@@ -196,6 +221,14 @@ class ScriptedDriver(HumanPolicy):
         """The noise-free steering angle for what is seen in (obs, info) (deg)."""
         path = np.asarray(info["route_ahead"], dtype=np.float64)
         speed = float(info.get("speed_kmh", 36.0)) / 3.6
+        fs = self._foresight
+        if fs is not None and self._turns is not None:
+            fs.new_step()
+            seen = _seen_obstacles(info) if self.cfg.avoid else np.zeros((0, 8))
+            deg = fs.steer_deg(info, seen, self._pursuit_of)
+            if deg is not None:
+                self._turns.reset()  # a running plan of the turn planner is stale once the beam steered
+                return deg
         if self.cfg.avoid and self.cfg.avoid_model == "closed_loop":
             self._offset = self._plan_offset(obs, info, path, speed)
         elif self.cfg.avoid:
@@ -210,7 +243,8 @@ class ScriptedDriver(HumanPolicy):
             if not self.cfg.avoid:
                 obstacles = obstacles[:0]
             threat = bool(len(obstacles)) and self._clearance(0.0, obstacles, path, speed) < PLAN_THREAT_M
-            planned = self._turns.steer_deg(path, info, obstacles, threat, self._lag)
+            tracks = (lambda: fs.pursuit_tracks(info, self._pursuit_of)) if fs is not None else None
+            planned = self._turns.steer_deg(path, info, obstacles, threat, self._lag, tracks)
             if planned is not None:
                 return planned
         if self.cfg.control in ("pursuit", "plan"):
@@ -220,6 +254,10 @@ class ScriptedDriver(HumanPolicy):
         horizon = self.cfg.search_horizon_s
         pts = with_origin(aim_path)
         return search_steer(pts, speed, steer_now, self.ego, self.dt, horizon, drivable, self.obs_cfg)
+
+    def _pursuit_of(self, info: dict[str, Any]) -> float:
+        """Pure pursuit of the route itself (no avoidance) from ``info`` (deg): the ego of a traffic forecast."""
+        return self._pure_pursuit(np.asarray(info["route_ahead"], dtype=np.float64), float(info["speed_kmh"]) / 3.6)
 
     def _pure_pursuit(self, path: np.ndarray, speed: float) -> float:
         lr = self.ego.rear_axle_to_cg_m

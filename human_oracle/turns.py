@@ -6,9 +6,9 @@ inside. So when the route ahead has a bend tighter than :data:`TRIGGER_SHARE` of
 obstacle comes near the route, this planner runs *the search the route sampler uses to decide that the car can take
 a turn* (:func:`iddqn_sumo.feasibility.plan_path`: breadth-first over the env's actions with the env's motion
 model) from the car's real state, with the car's body checked against the road map and against the obstacles on
-their predicted tracks (:func:`_discs`), and the driver steers the plan's commands for :data:`EXECUTE_S`, then looks
-again (and keeps planning until the car is lined up with the route). The motion model is the env's, so the car
-follows a plan exactly unless something disturbs it. An imperfect driver disturbs it, and a plan through a tight
+their predicted tracks (:func:`obstacle_discs`), and the driver steers the plan's commands for :data:`EXECUTE_S`,
+then looks again (and keeps planning until the car is lined up with the route). The motion model is the env's, so
+the car follows a plan exactly unless something disturbs it. An imperfect driver disturbs it, and a plan through a tight
 corner leaves no room for that, so the planner closes the loop like a driver who knows what it did:
 
 * **reaction delay**: what the driver sees is ``lag`` steps old; it plans from that state carried forward with the
@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Callable
 from dataclasses import replace
 from itertools import product
 from typing import Any
@@ -111,12 +112,19 @@ class TurnPlanner:
         return math.hypot(x - ex, y - ey) <= REPLAN_M and turned <= REPLAN_RAD
 
     def steer_deg(
-        self, route_ahead: np.ndarray, info: dict[str, Any], obstacles: np.ndarray, threat: bool, lag: int = 0
+        self,
+        route_ahead: np.ndarray,
+        info: dict[str, Any],
+        obstacles: np.ndarray,
+        threat: bool,
+        lag: int = 0,
+        tracks: Callable[[], np.ndarray] | None = None,
     ) -> float | None:
         """The planned command now (deg), or None where neither a tight turn nor a ``threat`` (an obstacle the
         route does not clear) is ahead, or no plan reaches the end of the route ahead. ``info`` is what the driver
-        sees, ``lag`` steps old (its reaction delay); the commands it issued since come from :meth:`issued`."""
-        if not self._on_plan(info) or (self._plan and not self._still_clear(route_ahead, info, obstacles, lag)):
+        sees, ``lag`` steps old (its reaction delay); the commands it issued since come from :meth:`issued`.
+        ``tracks``: the simulation's forecast of the vehicles, if the driver has foresight (:func:`obstacle_discs`)."""
+        if not self._on_plan(info) or (self._plan and not self._still_clear(route_ahead, info, obstacles, lag, tracks)):
             self._plan.clear()
             self._expected.clear()
             self._to_skip = 0
@@ -138,7 +146,7 @@ class TurnPlanner:
         self._after_plan = True
         plan = None
         for scale, body in product(MARGIN_SCALES if len(obstacles) else (0.0,), self._bodies):
-            discs = _discs(obstacles, route_ahead, (x, y, yaw), self._horizon + lag, self.dt, scale)
+            discs = obstacle_discs(obstacles, route_ahead, (x, y, yaw), self._horizon + lag, self.dt, scale, tracks)
             if discs is not None and lag > 0:  # the tracks start when the driver saw them; the plan starts now
                 discs = MovingDiscs(discs.track[lag:], discs.radius)
             plan = plan_path(world, start, body, self.road, obstacles=discs)
@@ -160,12 +168,19 @@ class TurnPlanner:
         since = list(self._issued)[len(self._issued) - lag :] if lag > 0 else []
         return self._roll(seen, [math.radians(a) for a in since])[-1]
 
-    def _still_clear(self, route_ahead: np.ndarray, info: dict[str, Any], obstacles: np.ndarray, lag: int) -> bool:
+    def _still_clear(
+        self,
+        route_ahead: np.ndarray,
+        info: dict[str, Any],
+        obstacles: np.ndarray,
+        lag: int,
+        tracks: Callable[[], np.ndarray] | None = None,
+    ) -> bool:
         """Whether the rest of the running plan keeps the car's body clear of the obstacles seen now (predicted
         afresh, no margin) over the obstacle horizon."""
         rest = [math.radians(a) for a in self._plan]
         pose = tuple(float(v) for v in info["ego_pose"])
-        discs = _discs(obstacles, route_ahead, pose, len(rest) + lag, self.dt, 0.0)  # type: ignore[arg-type]
+        discs = obstacle_discs(obstacles, route_ahead, pose, len(rest) + lag, self.dt, 0.0, tracks)  # type: ignore[arg-type]
         if discs is None:
             return True
         if lag > 0:
@@ -191,20 +206,28 @@ MARGIN_SCALES = (1.0, 0.0)
 """Where no plan keeps the full :data:`MARGIN_M`, the driver tries these fractions of it, in order."""
 
 
-def _discs(
+TRACK_MATCH_M = 1.0
+"""A vehicle of ``info['obstacles']`` follows the forecast track that starts this close to its centre (m)."""
+
+
+def obstacle_discs(
     obstacles: np.ndarray,
     route: np.ndarray,
     pose: tuple[float, float, float],
     steps: int,
     dt: float,
     scale: float = 1.0,
+    tracks: Callable[[], np.ndarray] | None = None,
 ) -> MovingDiscs | None:
     """The obstacles of ``info['obstacles']`` (ego frame) as world-frame discs on predicted tracks over ``steps``:
     three along a vehicle or parked car, one for an animal. Animals walk straight at constant velocity (as they do),
     parked cars stand; a vehicle moving along the route (its heading within 45 degrees of the route's, either way)
     keeps its distance beside it and its speed along it, so it follows the road's bends; other vehicles go
     straight. Vehicles right behind the car in its lane are left out (they follow it). ``route``: the route
-    ahead in the ego frame, from the car; ``pose``: the car's world pose (x, y, yaw)."""
+    ahead in the ego frame, from the car; ``pose``: the car's world pose (x, y, yaw). ``tracks``: where given, the
+    simulation's forecast (world boxes (T + 1, N, 5), :meth:`iddqn_sumo.forecast.EnvForecast.vehicles`, asked for
+    only if a vehicle is seen): a vehicle whose centre is within :data:`TRACK_MATCH_M` of a track's start follows
+    that track (held at its end) instead of the prediction."""
     rows = [o for o in obstacles if o[7] > 0 and not (o[7] == 1 and o[0] < -2.0 and abs(o[1]) < 2.0)]
     if not rows:
         return None
@@ -213,18 +236,39 @@ def _discs(
     guide = _extend(route)
     seg = np.diff(guide, axis=0)
     s_nodes = np.concatenate([[0.0], np.cumsum(np.hypot(seg[:, 0], seg[:, 1]))])
+    forecast: np.ndarray | None = None
     for o in rows:
         ox, oy, oyaw, vx, vy, length, width, kind = (float(v) for v in o)
         n = 1 if kind == 3 else 3
         part = length / n
         r = math.hypot(part / 2, width / 2) + scale * MARGIN_M[int(kind)]
+        future = None
+        if kind == 1 and tracks is not None:
+            forecast = tracks() if forecast is None else forecast
+            future = _forecast_track(forecast, local_to_world(np.array([[ox, oy]]), *pose)[0], steps)
         for k in range(n):
             along = -length / 2 + part * (k + 0.5)
-            px, py = ox + along * math.cos(oyaw), oy + along * math.sin(oyaw)
-            local = _predict(px, py, oyaw, vx, vy, int(kind), times, guide, seg, s_nodes)
-            track.append(local_to_world(local, *pose))
+            if future is not None:
+                x, y, yaw = future[:, 0], future[:, 1], future[:, 2]
+                track.append(np.stack([x + along * np.cos(yaw), y + along * np.sin(yaw)], axis=1))
+            else:
+                px, py = ox + along * math.cos(oyaw), oy + along * math.sin(oyaw)
+                local = _predict(px, py, oyaw, vx, vy, int(kind), times, guide, seg, s_nodes)
+                track.append(local_to_world(local, *pose))
             rad.append(r)
     return MovingDiscs(np.stack(track, axis=1), np.array(rad))
+
+
+def _forecast_track(forecast: np.ndarray, centre: np.ndarray, steps: int) -> np.ndarray | None:
+    """The (steps + 1, 3) x, y, yaw of the forecast vehicle that starts at ``centre``, or None if none does."""
+    if not forecast.shape[1]:
+        return None
+    d = np.hypot(forecast[0, :, 0] - centre[0], forecast[0, :, 1] - centre[1])
+    k = int(d.argmin())
+    if d[k] > TRACK_MATCH_M:
+        return None
+    t = forecast[: steps + 1, k, :3]
+    return np.vstack([t, np.repeat(t[-1:], steps + 1 - len(t), axis=0)]) if len(t) < steps + 1 else t
 
 
 def _extend(route: np.ndarray) -> np.ndarray:
@@ -237,7 +281,7 @@ def _extend(route: np.ndarray) -> np.ndarray:
 
 
 def _predict(px, py, oyaw, vx, vy, kind, times, guide, seg, s_nodes):  # noqa: ANN001, ANN202
-    """Ego-frame track (T + 1, 2) of one obstacle point (see :func:`_discs`)."""
+    """Ego-frame track (T + 1, 2) of one obstacle point (see :func:`obstacle_discs`)."""
     if kind == 2:
         return np.tile([px, py], (len(times), 1))
     if kind == 1:

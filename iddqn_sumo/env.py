@@ -122,18 +122,11 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
         self.animals = Animals(cfg.animals, self.scenario.spec.animal_rate_per_min)
 
         self.action_space = spaces.Discrete(cfg.ego.n_actions)
-        vmax = cfg.ego.speed_max_kmh / 3.6 + 1.0
-        smax = cfg.ego.sim_steer_max
-        self.observation_space = spaces.Dict(
-            {
-                "image": spaces.Box(0, 255, cfg.obs.shape, np.uint8),
-                "sensors": spaces.Box(
-                    low=np.array([-math.pi, -math.pi / 2, -vmax, -vmax, 0.0, -smax], np.float32),
-                    high=np.array([math.pi, math.pi / 2, vmax, vmax, vmax, smax], np.float32),
-                    dtype=np.float32,
-                ),
-            }
-        )
+        vmax, smax = cfg.ego.speed_max_kmh / 3.6 + 1.0, cfg.ego.sim_steer_max
+        low = np.array([-math.pi, -math.pi / 2, -vmax, -vmax, 0.0, -smax], np.float32)
+        high = np.array([math.pi, math.pi / 2, vmax, vmax, vmax, smax], np.float32)
+        self.observation_space = spaces.Dict({"image": spaces.Box(0, 255, cfg.obs.shape, np.uint8),
+                                              "sensors": spaces.Box(low, high, dtype=np.float32)})  # fmt: skip
         self.ep = EpisodeState.initial(cfg)
         self._fork_dir: Path | None = None
         self._fork_count = 0
@@ -320,6 +313,11 @@ class DrivingEnv(gym.Env[dict[str, np.ndarray], np.int64]):
     def route(self) -> Route | None:
         """The route of the running episode (None before the first reset)."""
         return self.ep.route
+
+    def traffic(self) -> tuple[list[str], np.ndarray, int]:
+        """Ids and world boxes (N, 5: centre x, y, yaw, length, width) of the vehicles on the network now, and the
+        route waypoint nearest the ego (what :class:`~iddqn_sumo.forecast.EnvForecast` records)."""
+        return list(self.sim.bg_on_net), self.ep.bg[:, [0, 1, 2, 4, 5]], self.ep.route_index
 
     @property
     def last_frame(self) -> FrameRecord:

@@ -241,7 +241,7 @@ def plan_path(
     p = resample_polyline(np.asarray(path, dtype=np.float64), STEP_M)
     if len(p) < 2:
         return None
-    body = _BodyCheck(on_road, lim, obstacles)
+    body = BodyCheck(on_road, lim, obstacles)
     reached, plan = _bfs(p, start, lateral_m, lim, body, plan=True, max_states=max_states)
     return plan if reached else None
 
@@ -250,19 +250,27 @@ def poses_clear(poses: FloatArray, lim: TurnLimits, on_road: OnRoad, obstacles: 
     """Whether the car's body at each of ``poses`` (T, 3: world x, y, yaw; pose ``t`` at step ``t + 1`` of the
     obstacles' tracks, as a plan's states are) is on the road and clear of the obstacles, as :func:`plan_path` checks
     its states."""
-    body = _BodyCheck(on_road, lim, obstacles)
+    body = BodyCheck(on_road, lim, obstacles)
     for t, (x, y, yaw) in enumerate(np.asarray(poses, dtype=np.float64)):
         if not body(np.array([x]), np.array([y]), np.array([yaw]), t + 1)[0]:
             return False
     return True
 
 
-class _BodyCheck:
+class BodyCheck:
     """Are the corners and side middles of the car's body on the road at these poses, and (given obstacles) is
-    the body clear of them at this time?"""
+    the body clear of them at this time (checked over ``horizon_s``; constant velocity predicts no further than
+    :data:`OBSTACLE_HORIZON_S`, a forecast by the simulation further)?"""
 
-    def __init__(self, on_road: OnRoad, lim: TurnLimits, obstacles: MovingDiscs | None = None) -> None:
+    def __init__(
+        self,
+        on_road: OnRoad,
+        lim: TurnLimits,
+        obstacles: MovingDiscs | None = None,
+        horizon_s: float = OBSTACLE_HORIZON_S,
+    ) -> None:
         self.on_road = on_road
+        self.horizon_s = horizon_s
         hl, hw = lim.car_length_m / 2, lim.car_width_m / 2
         self.local = np.array([[hl, hw], [hl, -hw], [-hl, -hw], [-hl, hw], [hl, 0.0], [0.0, hw], [0.0, -hw]])
         self.obstacles = obstacles if obstacles is not None and obstacles.track.shape[1] else None
@@ -278,7 +286,7 @@ class _BodyCheck:
         ok = np.asarray(self.on_road(np.stack([px.ravel(), py.ravel()], axis=1)), dtype=bool).reshape(px.shape)
         ok = ok.all(axis=1)
         ob = self.obstacles
-        if ob is not None and ok.any() and step * self.dt <= OBSTACLE_HORIZON_S:
+        if ob is not None and ok.any() and step * self.dt <= self.horizon_s:
             centre = ob.track[min(step, len(ob.track) - 1)]  # (M, 2) at this step's time
             cx = (x[:, None] + self.disc_x * c)[:, :, None]
             cy = (y[:, None] + self.disc_x * s)[:, :, None]
@@ -292,7 +300,7 @@ def _bfs(
     start: tuple[float, float, float, float, float],
     lateral_m: float,
     lim: TurnLimits,
-    body: _BodyCheck | None,
+    body: BodyCheck | None,
     plan: bool,
     max_states: int = MAX_STATES,
 ) -> tuple[bool, np.ndarray | None]:

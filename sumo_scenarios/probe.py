@@ -46,15 +46,16 @@ PROBES: tuple[Probe, ...] = (
 )
 
 
-def run_probe(env: Any, probe: Probe, seeds: Sequence[int], control: str = DEFAULT_CONTROL) -> dict[str, Any]:
+def run_probe(
+    env: Any, probe: Probe, seeds: Sequence[int], control: str = DEFAULT_CONTROL, foresight: bool = False
+) -> dict[str, Any]:
     """Drive ``probe`` on an open env for the given seeds; its success and crash rates and outcomes. ``control``
     is the driver's steering (``DriverConfig.control``: 'plan', 'pursuit' or 'search'), unless the probe fixes its
-    own (the lane keeper)."""
+    own (the lane keeper); ``foresight``: ``DriverConfig.foresight``."""
     from human_oracle.scripted import DriverConfig, ScriptedDriver
 
-    driver = ScriptedDriver.for_env(
-        DriverConfig(skill=probe.skill, avoid=probe.avoid, control=probe.control or control), env
-    )
+    cfg = DriverConfig(skill=probe.skill, avoid=probe.avoid, control=probe.control or control, foresight=foresight)
+    driver = ScriptedDriver.for_env(cfg, env)
     outcomes: list[str] = []
     returns: list[float] = []
     for seed in seeds:
@@ -77,6 +78,7 @@ def run_probe(env: Any, probe: Probe, seeds: Sequence[int], control: str = DEFAU
         "return_mean": sum(returns) / n,
         "outcomes": dict(sorted(counts.items())),
         "control": probe.control or control,
+        **({"foresight": True} if foresight else {}),
         "per_episode": [
             {"seed": int(s), "outcome": o, "return": r} for s, o, r in zip(seeds, outcomes, returns, strict=True)
         ],
@@ -90,6 +92,7 @@ def probe_scenario(
     probes: Sequence[Probe] = PROBES,
     seed_base: int = 0,
     control: str = DEFAULT_CONTROL,
+    foresight: bool = False,
 ) -> list[dict[str, Any]]:
     """Every probe on one scenario (one env, closed afterwards)."""
     from iddqn_sumo.env import DrivingEnv
@@ -97,7 +100,7 @@ def probe_scenario(
     env = DrivingEnv(scenario, preset=preset)
     seeds = [seed_base + i for i in range(episodes)]
     try:
-        return [{"scenario": env.scenario.spec.name, **run_probe(env, p, seeds, control)} for p in probes]
+        return [{"scenario": env.scenario.spec.name, **run_probe(env, p, seeds, control, foresight)} for p in probes]
     finally:
         env.close()
 
@@ -136,6 +139,11 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
         default=DEFAULT_CONTROL,
         help=f"the driver's steering (default {DEFAULT_CONTROL}; the lane keeper always steers 'pursuit')",
     )
+    p.add_argument(
+        "--foresight",
+        action="store_true",
+        help="the driver plans among vehicles with the simulation's forecast of them (driver.foresight; 'plan' only)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:
@@ -155,7 +163,7 @@ def run(args: argparse.Namespace) -> int:
     rows: list[dict[str, Any]] = []
     for name in names:
         probes = [known[w] for w in wanted]
-        rows += probe_scenario(name, args.episodes, args.preset, probes, args.seed_base, args.control)
+        rows += probe_scenario(name, args.episodes, args.preset, probes, args.seed_base, args.control, args.foresight)
         if args.out:
             atomic_write_text(args.out, json.dumps(rows, indent=1) + "\n")
         print(f"probed {name}", file=sys.stderr, flush=True)
