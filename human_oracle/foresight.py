@@ -5,7 +5,7 @@ On the district's two-lane roundabout the scripted driver crashes into slower ri
 other lane until past, and its 3 s constant-velocity view finds no such plan. With ``DriverConfig.foresight`` the
 driver, where a vehicle is within :data:`TRIGGER_M`, plans like the hindsight search of that section, but online:
 
-1. the simulation forecasts every vehicle over :data:`HORIZON_S` with the ego on its pure pursit
+1. the simulation forecasts every vehicle over :data:`HORIZON_S` with the ego on its pure pursuit
    (:class:`iddqn_sumo.forecast.EnvForecast`: a fork, so the other cars react to the ego as they would);
 2. a beam search (:func:`beam_plan`) over :data:`BEAM` states, every :data:`ANGLE_EVERY`-th of the 33 actions held
    :data:`SEG_STEPS` steps, on the env's motion model, keeps the sequences whose body stays on the road and clear of
