@@ -6,10 +6,8 @@ acceptance is ``slow`` (its cheaper CI version drives fewer episodes and can sti
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import hashlib
 import json
-import multiprocessing as mp
 import os
 import subprocess
 import sys
@@ -184,17 +182,6 @@ def _rates(scenario: str, episodes: int, names: tuple[str, ...]) -> dict[str, fl
     return {r["probe"]: r["success_rate"] for r in probe_scenario(scenario, episodes, "fast", probes)}
 
 
-def _rates_side_by_side(jobs: list[tuple[str, int, str]], monkeypatch: pytest.MonkeyPatch) -> list[float]:
-    """Each job's (scenario, episodes, probe name) success rate, the jobs run in two spawned processes (libsumo
-    allows one simulation per process; CI has two cores, one torch thread each): the numbers of :func:`_rates`, in
-    about half the wall time. Longest jobs first, so the two processes end together."""
-    monkeypatch.setenv("OMP_NUM_THREADS", "1")  # a spawned process reads it when torch starts
-    by_name = {p.name: p for p in PROBES}
-    with cf.ProcessPoolExecutor(2, mp_context=mp.get_context("spawn")) as pool:
-        futures = [pool.submit(probe_scenario, s, n, "fast", [by_name[name]]) for s, n, name in jobs]
-        return [f.result()[0]["success_rate"] for f in futures]
-
-
 @pytest.mark.sumo
 @pytest.mark.slow
 @pytest.mark.parametrize("scenario", ["residential", *SUITE_TEST_SCENARIOS])
@@ -211,18 +198,11 @@ def test_weaker_probes_do_worse_on_coastal_than_on_residential() -> None:
 
 
 @pytest.mark.sumo
-def test_scripted_driver_on_the_new_networks_ci_tier(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_scripted_driver_on_the_new_networks_ci_tier() -> None:
     """The CI tier of the two slow tests above: skill 1 on 8 seeded episodes (it fails if the networks become
     undrivable), and issue 15's acceptance that skill 0.5 does worse on coastal than on residential on the 20 seeded
     episodes it is stated on. 8 episodes cannot tell them apart: on seeds 0-7 both finish 3/8 with the plan driver
     (and 0.375 both with the pursuit, after the route split), against 8/20 and 11/20 on seeds 0-19."""
-    jobs = [
-        ("coastal", 20, "skill0.5"),
-        ("residential", 20, "skill0.5"),
-        ("coastal", 8, "skill1"),
-        ("mountain", 8, "skill1"),
-    ]
-    weak_coastal, weak_resid, *skill1 = _rates_side_by_side(jobs, monkeypatch)
-    for (scenario, _, _), rate in zip(jobs[2:], skill1, strict=True):
-        assert rate >= 0.75, scenario
-    assert weak_coastal < weak_resid
+    for scenario in ("coastal", "mountain"):
+        assert _rates(scenario, 8, ("skill1",))["skill1"] >= 0.75, scenario
+    assert _rates("coastal", 20, ("skill0.5",))["skill0.5"] < _rates("residential", 20, ("skill0.5",))["skill0.5"]
