@@ -13,9 +13,6 @@ driver, where a vehicle is within :data:`TRIGGER_M`, plans like the hindsight se
 3. the traffic is forecast again with the ego on that plan, and the beam run again (:data:`ITERATIONS` in all);
 4. the plan's first command is steered for :data:`SEG_STEPS` steps, then all of it again.
 
-Once the beam has steered it plans on, with or without a vehicle near, until the car is back within :data:`RELEASE_M`
-of its route: a pass is not handed to the pursuit half-way across the road.
-
 Where every sequence crashes the driver steers as without foresight. It is a privileged driver (it reads the
 simulation's future), as a scripted human may be; a driver with a reaction delay plans without it (what it sees is
 older than the fork). Measured rows: docs/scenarios.md, section 7.
@@ -57,9 +54,6 @@ ROUTE_BACK_M, ROUTE_AHEAD_M = 10.0, 120.0
 """The stretch of route the beam measures progress on, behind and ahead of the car (m)."""
 CELL_M, CELL_DEG = 0.5, 5.0
 """The beam keeps one state per cell of this size (position, heading)."""
-RELEASE_M = 0.5
-"""Once the beam has steered, it keeps planning (also with no vehicle within :data:`TRIGGER_M`) until the car is
-back within this distance of its route (m): a plan is not dropped half-way off the road's centre."""
 
 
 class Forecast(Protocol):
@@ -86,13 +80,10 @@ class ForesightPlanner:
         self._hold = 0
         self._deg = 0.0
         self._tracks: np.ndarray | None = None
-        self._engaged = False
-        """Whether the beam steered the last decision (it then plans until the car is back on its route)."""
 
     def reset(self) -> None:
         self._hold = 0
         self._tracks = None
-        self._engaged = False
 
     def new_step(self) -> None:
         """A new env step: forget this step's forecast."""
@@ -113,9 +104,7 @@ class ForesightPlanner:
             self._hold -= 1
             return self._deg
         veh = obstacles[obstacles[:, 7] == 1] if len(obstacles) else obstacles
-        near = bool(len(veh)) and bool((np.hypot(veh[:, 0], veh[:, 1]) < TRIGGER_M).any())
-        if not near and not (self._engaged and self._off_route_m(info) > RELEASE_M):
-            self._engaged = False
+        if not (len(veh) and (np.hypot(veh[:, 0], veh[:, 1]) < TRIGGER_M).any()):
             return None
         steps = int(round(HORIZON_S / self.limits.dt_s))
         tracks = self.pursuit_tracks(info, pursuit)
@@ -128,19 +117,10 @@ class ForesightPlanner:
             if got is None:
                 break
             plan = got
-        self._engaged = plan is not None
         if plan is None:
             return None
         self._hold, self._deg = SEG_STEPS - 1, plan[0]
         return plan[0]
-
-    def _off_route_m(self, info: dict[str, Any]) -> float:
-        """The car's distance to the nearest point of its route (m)."""
-        route = self.forecast.route(ROUTE_BACK_M, ROUTE_AHEAD_M)
-        if not len(route):
-            return 0.0
-        x, y = (float(v) for v in info["ego_pose"][:2])
-        return float(np.hypot(route[:, 0] - x, route[:, 1] - y).min())
 
     def _follow(
         self, plan: list[float], pursuit: Callable[[dict[str, Any]], float]

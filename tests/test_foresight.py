@@ -119,32 +119,6 @@ def test_the_planner_forecasts_again_with_its_own_plan_and_holds_each_decision()
     assert len(fc.calls) == 2 * fs.ITERATIONS
 
 
-def _info_at(x: float, y: float) -> dict[str, Any]:
-    return {**_info(x), "ego_pose": np.array([x, y, 0.0])}
-
-
-def test_a_plan_is_not_dropped_off_the_route_when_the_car_leaves_the_trigger() -> None:
-    """Once the beam has steered, it plans on while the car is off its route, also with no vehicle within
-    TRIGGER_M (district dev seed 1039 left the road when a pass was handed back 5 m off the route), and hands back
-    once the car is within RELEASE_M of it."""
-    fc = FakeForecast()
-    planner = fs.ForesightPlanner(LIMITS, two_lane_road, fc, lambda deg: dynamics.steer_deg_to_action(deg, EGO))
-    pursuit = lambda info: 0.0  # noqa: E731
-    far = _obstacles(fs.TRIGGER_M + 20.0)
-    assert planner.steer_deg(_info_at(0.0, -LANE + 2.0), far, pursuit) is None  # never engaged: off route, no car
-    assert planner.steer_deg(_info(), _obstacles(16.0), pursuit) is not None  # engaged by a car within 30 m
-    off = []
-    for _ in range(3 * fs.SEG_STEPS):  # 2 m off the route, the car gone: it plans on (three decisions)
-        planner.new_step()
-        off.append(planner.steer_deg(_info_at(5.0, -LANE + 2.0), far, pursuit))
-    assert None not in off
-    on = []
-    for _ in range(fs.SEG_STEPS):  # back on it: the held command runs out, then it hands back
-        planner.new_step()
-        on.append(planner.steer_deg(_info_at(6.0, -LANE + fs.RELEASE_M / 2), far, pursuit))
-    assert on[-1] is None
-
-
 @pytest.mark.sumo
 def test_the_forecast_is_what_the_traffic_then_does_and_changes_nothing() -> None:
     """Forecast with some commands, then drive those commands: every vehicle where the forecast put it, at every
